@@ -293,17 +293,7 @@ void SceneRenderer::render(Device& device, Framebuffer& target, const CameraView
     GpuMesh& gpu = *meshes_[size_t(index)];
     const io::Mesh& mesh = gpu.mesh;
     if (mesh.indices.empty()) return;
-    auto& attrs = attributeSets.emplace_back();
-    attrs[0].data = mesh.positions.data();
-    attrs[0].sizeBytes = mesh.positions.size() * sizeof(float);
-    attrs[0].components = 3;
-    attrs[1].data = mesh.normals.data();
-    attrs[1].sizeBytes = mesh.normals.size() * sizeof(float);
-    attrs[1].components = 3;
-    attrs[2].data = mesh.texcoords.empty() ? nullptr : mesh.texcoords.data();
-    attrs[2].sizeBytes = mesh.texcoords.size() * sizeof(float);
-    attrs[2].components = 2;
-    attrs[2].value = Vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    auto& attrs = attributeSets.emplace_back(meshInput(mesh).attributes);
 
     const Mat4 worldFromObject = options.worldTransform * gpu.worldFromObject;
     RenderState& state = states.emplace_back();
@@ -410,6 +400,25 @@ void SceneRenderer::render(Device& device, Framebuffer& target, const CameraView
   std::stable_sort(translucent.begin(), translucent.end(), [](const Pending& a, const Pending& b) { return a.depth < b.depth; });
   for (const Pending& p : translucent) drawObject(p.object, true);
   device.flush();
+}
+
+MeshInput meshInput(const io::Mesh& mesh) {
+  MeshInput in;
+  auto& attrs = in.attributes;
+  attrs[0].data = mesh.positions.data();
+  attrs[0].sizeBytes = mesh.positions.size() * sizeof(float);
+  attrs[0].components = 3;
+  attrs[1].data = mesh.normals.data();
+  attrs[1].sizeBytes = mesh.normals.size() * sizeof(float);
+  attrs[1].components = 3;
+  attrs[2].data = mesh.texcoords.empty() ? nullptr : mesh.texcoords.data();
+  attrs[2].sizeBytes = mesh.texcoords.size() * sizeof(float);
+  attrs[2].components = 2;
+  attrs[2].value = Vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  in.indices.data = mesh.indices.data();
+  in.indices.sizeBytes = mesh.indices.size() * sizeof(uint32_t);
+  in.indices.type = IndexType::UInt32;
+  return in;
 }
 
 io::Image8 readColor(const Framebuffer& framebuffer) {

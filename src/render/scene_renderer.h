@@ -81,6 +81,15 @@ class SceneRenderer {
   std::vector<const GpuTexture*> sceneTextures_;       // per scene material (null: untextured)
 };
 
+// A mesh as vertex input: attribute 0 = position (xyz), 1 = normal (xyz), 2 = texcoord (uv; reads
+// (0, 0, 0, 1) when the mesh has none), and its whole index list as 32-bit indices. The views point
+// into `mesh`, which must outlive the draw.
+struct MeshInput {
+  std::array<VertexAttribute, 3> attributes;
+  IndexInput indices;
+};
+MeshInput meshInput(const io::Mesh& mesh);
+
 // The framebuffer's colour attachment 0 as an 8-bit image with rows top-down (PNG order).
 io::Image8 readColor(const Framebuffer& framebuffer);
 
