@@ -80,37 +80,48 @@ T combineFunction(FfCombineFunc f, const T* a) {
 
 }  // namespace
 
-Vec4v ffTexEnv(FfTexEnvMode mode, FfBaseFormat format, const Vec4v& cf, const Vec4v& cs, const Vec4& cc) {
+namespace {
+
+// Tables 3.24 and 3.25 for one mode, decided at compile time (ffTexEnv dispatches to these).
+template <FfTexEnvMode kMode>
+Vec4v texEnvOf(FfBaseFormat format, const Vec4v& cf, const Vec4v& cs, const Vec4& cc) {
   const bool color = hasColor(format), alpha = hasAlpha(format);
   const bool intensity = format == FfBaseFormat::Intensity;
   const Vec3v one(Float(1.0f));
   Vec3v c = cf.xyz();
   Float a = cf.w;
-  switch (mode) {
-    case FfTexEnvMode::Replace:
-      if (color) c = cs.xyz();
-      if (alpha) a = cs.w;
-      break;
-    case FfTexEnvMode::Modulate:
-      if (color) c = cf.xyz() * cs.xyz();
-      if (alpha) a = cf.w * cs.w;
-      break;
-    case FfTexEnvMode::Decal:
-      // Defined for RGB and RGBA only (Table 3.24); other formats leave the fragment unchanged.
-      if (format == FfBaseFormat::Rgb) c = cs.xyz();
-      if (format == FfBaseFormat::Rgba) c = cf.xyz() * (Float(1.0f) - cs.w) + cs.xyz() * cs.w;
-      break;
-    case FfTexEnvMode::Blend:
-      if (color) c = cf.xyz() * (one - cs.xyz()) + splat(cc.xyz()) * cs.xyz();
-      if (alpha) a = intensity ? cf.w * (Float(1.0f) - cs.w) + Float(cc.w) * cs.w : cf.w * cs.w;
-      break;
-    case FfTexEnvMode::Add:
-      if (color) c = cf.xyz() + cs.xyz();
-      if (alpha) a = intensity ? cf.w + cs.w : cf.w * cs.w;
-      break;
-    case FfTexEnvMode::Combine: break;
+  if constexpr (kMode == FfTexEnvMode::Replace) {
+    if (color) c = cs.xyz();
+    if (alpha) a = cs.w;
+  } else if constexpr (kMode == FfTexEnvMode::Modulate) {
+    if (color) c = cf.xyz() * cs.xyz();
+    if (alpha) a = cf.w * cs.w;
+  } else if constexpr (kMode == FfTexEnvMode::Decal) {
+    // Defined for RGB and RGBA only (Table 3.24); other formats leave the fragment unchanged.
+    if (format == FfBaseFormat::Rgb) c = cs.xyz();
+    if (format == FfBaseFormat::Rgba) c = cf.xyz() * (Float(1.0f) - cs.w) + cs.xyz() * cs.w;
+  } else if constexpr (kMode == FfTexEnvMode::Blend) {
+    if (color) c = cf.xyz() * (one - cs.xyz()) + splat(cc.xyz()) * cs.xyz();
+    if (alpha) a = intensity ? cf.w * (Float(1.0f) - cs.w) + Float(cc.w) * cs.w : cf.w * cs.w;
+  } else if constexpr (kMode == FfTexEnvMode::Add) {
+    if (color) c = cf.xyz() + cs.xyz();
+    if (alpha) a = intensity ? cf.w + cs.w : cf.w * cs.w;
   }
   return clamp01(Vec4v(c, a));
+}
+
+}  // namespace
+
+Vec4v ffTexEnv(FfTexEnvMode mode, FfBaseFormat format, const Vec4v& cf, const Vec4v& cs, const Vec4& cc) {
+  switch (mode) {
+    case FfTexEnvMode::Replace: return texEnvOf<FfTexEnvMode::Replace>(format, cf, cs, cc);
+    case FfTexEnvMode::Modulate: return texEnvOf<FfTexEnvMode::Modulate>(format, cf, cs, cc);
+    case FfTexEnvMode::Decal: return texEnvOf<FfTexEnvMode::Decal>(format, cf, cs, cc);
+    case FfTexEnvMode::Blend: return texEnvOf<FfTexEnvMode::Blend>(format, cf, cs, cc);
+    case FfTexEnvMode::Add: return texEnvOf<FfTexEnvMode::Add>(format, cf, cs, cc);
+    case FfTexEnvMode::Combine: break;
+  }
+  return clamp01(cf);
 }
 
 Vec4v ffCombine(const FfUnitKey& unit, const FfCombineInputs& in, float rgbScale, float alphaScale) {
@@ -167,6 +178,7 @@ FfFragmentKernel::FfFragmentKernel(const FfShapeKey& key) : key_(key.fragment), 
   for (int u = 0; u < kFfMaxTextureUnits; ++u)
     if (FfTextureTarget(key_.units[u].target) != FfTextureTarget::None) units_[unitCount_++] = u;
   passThrough_ = unitCount_ == 0 && !key_.colorSum && !key_.fog;
+  plan_ = passThrough_ ? Plan::PassThrough : Plan::General;
   // Section 3.8.13 leaves a reference to a disabled unit undefined; read a defined value.
   for (int j = 0; j < unitCount_; ++j) {
     const FfUnitKey& uk = key_.units[units_[j]];
@@ -178,6 +190,12 @@ FfFragmentKernel::FfFragmentKernel(const FfShapeKey& key) : key_(key.fragment), 
           blankUnits_ |= 1u << n;
       }
   }
+  if (unitCount_ == 1 && !key_.colorSum && !key_.fog) {
+    const FfUnitKey& uk = key_.units[units_[0]];
+    if (FfTextureTarget(uk.target) != FfTextureTarget::Cube && !uk.shadow && !uk.coordReplace &&
+        FfTexEnvMode(uk.envMode) != FfTexEnvMode::Combine)
+      plan_ = Plan::SingleUnit;
+  }
 }
 
 void FfFragmentKernel::run(const FfFragmentUniforms& u, const FragmentInput& in, FragmentOutput& out) const {
@@ -188,7 +206,55 @@ void FfFragmentKernel::run(const FfFragmentUniforms& u, const FragmentInput& in,
     out.color[0] = Vec4v(v[0], v[1], v[2], v[3]);
     return;
   }
+  if (plan_ == Plan::SingleUnit) return runBlocks(u, &in, &out, 1);
   runGeneral(u, in, out);
+}
+
+void FfFragmentKernel::runBlocks(const FfFragmentUniforms& u, const FragmentInput* in, FragmentOutput* out, int count) const {
+  switch (plan_) {
+    case Plan::PassThrough:
+      for (int i = 0; i < count; ++i) {
+        const Float* v = in[i].varyings + (key_.twoSide && !in[i].frontFacing ? layout_.backColor : layout_.frontColor);
+        out[i].color[0] = Vec4v(v[0], v[1], v[2], v[3]);
+      }
+      return;
+    case Plan::SingleUnit:
+      switch (FfTexEnvMode(key_.units[units_[0]].envMode)) {
+        case FfTexEnvMode::Replace: return runSingleUnit<FfTexEnvMode::Replace>(u, in, out, count);
+        case FfTexEnvMode::Modulate: return runSingleUnit<FfTexEnvMode::Modulate>(u, in, out, count);
+        case FfTexEnvMode::Decal: return runSingleUnit<FfTexEnvMode::Decal>(u, in, out, count);
+        case FfTexEnvMode::Blend: return runSingleUnit<FfTexEnvMode::Blend>(u, in, out, count);
+        case FfTexEnvMode::Add: return runSingleUnit<FfTexEnvMode::Add>(u, in, out, count);
+        case FfTexEnvMode::Combine: break;
+      }
+      break;
+    case Plan::General: break;
+  }
+  for (int i = 0; i < count; ++i) runGeneral(u, in[i], out[i]);
+}
+
+// runGeneral's arithmetic for one enabled non-cube, non-shadow unit with a non-COMBINE
+// environment and no colour sum, fog or point-sprite coordinates.
+template <FfTexEnvMode kMode>
+void FfFragmentKernel::runSingleUnit(const FfFragmentUniforms& u, const FragmentInput* in, FragmentOutput* out, int count) const {
+  const int unit = units_[0];
+  const FfUnitUniforms& uu = u.units[unit];
+  const FfBaseFormat format = FfBaseFormat(key_.units[unit].baseFormat);
+  const Float lodBias(uu.lodBias);
+  for (int i = 0; i < count; ++i) {
+    const Float* v = in[i].varyings;
+    const Vec4v primary = load(v, key_.twoSide && !in[i].frontFacing ? layout_.backColor : layout_.frontColor);
+    const Vec4v tc = load(v, layout_.texCoord[unit]);
+    Vec3v coords;
+    if (simd::all(simd::equal(tc.w, Float(1.0f)))) {
+      coords = tc.xyz();
+    } else {
+      Float invQ = Float(1.0f) / tc.w;
+      coords = Vec3v(tc.x * invQ, tc.y * invQ, tc.z * invQ);
+    }
+    const Vec4v texel = sample(*uu.texture, uu.sampler, coords, lodBias);
+    out[i].color[0] = texEnvOf<kMode>(format, primary, texel, uu.envColor);
+  }
 }
 
 void FfFragmentKernel::runGeneral(const FfFragmentUniforms& u, const FragmentInput& in, FragmentOutput& out) const {

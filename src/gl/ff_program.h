@@ -147,8 +147,14 @@ class FfFragmentKernel {
  public:
   explicit FfFragmentKernel(const FfShapeKey& key);
   void run(const FfFragmentUniforms& u, const FragmentInput& in, FragmentOutput& out) const;
+  // `count` blocks of one primitive: the plan is chosen once for all of them.
+  void runBlocks(const FfFragmentUniforms& u, const FragmentInput* in, FragmentOutput* out, int count) const;
 
  private:
+  // What runBlocks does per block, decided from the key at construction.
+  enum class Plan : uint8_t { PassThrough, SingleUnit, General };
+  template <FfTexEnvMode kMode>
+  void runSingleUnit(const FfFragmentUniforms& u, const FragmentInput* in, FragmentOutput* out, int count) const;
   __attribute__((noinline)) void runGeneral(const FfFragmentUniforms& u, const FragmentInput& in, FragmentOutput& out) const;
 
   FfFragmentKey key_;
@@ -157,6 +163,7 @@ class FfFragmentKernel {
   int units_[kFfMaxTextureUnits] = {};  // enabled units in order
   uint32_t blankUnits_ = 0;  // disabled units a GL_TEXTUREn source names: they read (0, 0, 0, 1)
   bool passThrough_ = false;  // no texturing, colour sum or fog
+  Plan plan_ = Plan::General;
 };
 
 class FfVertexShader final : public VertexShader {

@@ -61,14 +61,16 @@ void scatterInt32(Image& image, const PixelBlock& b, Mask lanes, Int values) {
   scatter<int32_t>(image, b, lanes, v);
 }
 
-}  // namespace
-
-Int depthToUnorm24(Float z) {
+inline Int unorm24FromDepth(Float z) {
   z = simd::clamp(z, Float(0.0f), Float(1.0f));
   // clamp maps NaN to 0 (max then min with the NaN operand second), so the value is in range.
   // 16777215 + 0.5 rounds up to 2^24 in float: clamp so depth 1.0 stays within 24 bits.
   return simd::min(simd::toIntInRange(z * 16777215.0f + 0.5f), Int(16777215));
 }
+
+}  // namespace
+
+Int depthToUnorm24(Float z) { return unorm24FromDepth(z); }
 
 Mask compare(CompareFunc func, Float a, Float b) {
   switch (func) {
@@ -356,6 +358,144 @@ void writeColors(const DrawContext& draw, const PixelBlock& block, const Fragmen
     else if (image->format() == Format::RGBA32F)
       writeRgba32f(bs, *image, block, color, mask);
   }
+}
+
+namespace {
+
+template <CompareFunc kFunc>
+Mask compareInt(Int a, Int b) {
+  if constexpr (kFunc == CompareFunc::Never) return Mask::none();
+  if constexpr (kFunc == CompareFunc::Less) return simd::lessThan(a, b);
+  if constexpr (kFunc == CompareFunc::Equal) return simd::equal(a, b);
+  if constexpr (kFunc == CompareFunc::LessEqual) return simd::lessEqual(a, b);
+  if constexpr (kFunc == CompareFunc::Greater) return simd::greaterThan(a, b);
+  if constexpr (kFunc == CompareFunc::NotEqual) return simd::notEqual(a, b);
+  if constexpr (kFunc == CompareFunc::GreaterEqual) return simd::greaterEqual(a, b);
+  return Mask::all();
+}
+
+// Depth24 test without stencil: depthStencilTest's arithmetic with the state decided at compile time.
+template <CompareFunc kFunc, bool kWrite>
+void depth24Test(const DrawContext& draw, bool frontFacing, const PixelBlock* blocks, const Float* z, Mask* masks,
+                 int count) {
+  Image& image = *draw.target->depth();
+  int32_t* base0 = image.row<int32_t>(blocks[0].by);
+  int32_t* base1 = image.row<int32_t>(blocks[0].by + 1);
+  for (int i = 0; i < count; ++i) {
+    const PixelBlock& block = blocks[i];
+    if (!block.interior) [[unlikely]] {
+      masks[i] = depthStencilTest(draw, frontFacing, block, z[i], masks[i]);
+      continue;
+    }
+    int32_t* row0 = base0 + block.bx;
+    int32_t* row1 = base1 + block.bx;
+    const Int zUnorm = unorm24FromDepth(z[i]);
+    const Int stored = simd::loadBlockRows(row0, row1);
+    const Mask pass = masks[i] & compareInt<kFunc>(zUnorm, stored);
+    if constexpr (kWrite) {
+      if (simd::any(pass)) simd::storeBlockRows(row0, row1, simd::select(pass, zUnorm, stored));
+    }
+    masks[i] = pass;
+  }
+}
+
+template <bool kWrite>
+DepthStencilFn depth24TestFor(CompareFunc func) {
+  switch (func) {
+    case CompareFunc::Never: return depth24Test<CompareFunc::Never, kWrite>;
+    case CompareFunc::Less: return depth24Test<CompareFunc::Less, kWrite>;
+    case CompareFunc::Equal: return depth24Test<CompareFunc::Equal, kWrite>;
+    case CompareFunc::LessEqual: return depth24Test<CompareFunc::LessEqual, kWrite>;
+    case CompareFunc::Greater: return depth24Test<CompareFunc::Greater, kWrite>;
+    case CompareFunc::NotEqual: return depth24Test<CompareFunc::NotEqual, kWrite>;
+    case CompareFunc::GreaterEqual: return depth24Test<CompareFunc::GreaterEqual, kWrite>;
+    case CompareFunc::Always: return depth24Test<CompareFunc::Always, kWrite>;
+  }
+  return nullptr;
+}
+
+void genericDepthStencil(const DrawContext& draw, bool frontFacing, const PixelBlock* blocks, const Float* z, Mask* masks,
+                         int count) {
+  for (int i = 0; i < count; ++i) masks[i] = depthStencilTest(draw, frontFacing, blocks[i], z[i], masks[i]);
+}
+
+void genericColorWrite(const DrawContext& draw, const PixelBlock* blocks, const FragmentOutput* out, const Mask* masks,
+                       int count) {
+  for (int i = 0; i < count; ++i) writeColors(draw, blocks[i], out[i], masks[i]);
+}
+
+enum class BlendKind : uint8_t { Off, SourceAlpha, Additive };
+
+// One RGBA8 attachment, all channels written, no logic op: writeRgba8's arithmetic for one blend
+// state. x * 1 == x exactly, so ONE / ONE's shortened formula gives the same bits.
+template <BlendKind kBlend>
+void writeSingleRgba8(const DrawContext& draw, const PixelBlock* blocks, const FragmentOutput* out, const Mask* masks,
+                      int count) {
+  Image& image = *draw.target->color(0);
+  int32_t* base0 = image.row<int32_t>(blocks[0].by);
+  int32_t* base1 = image.row<int32_t>(blocks[0].by + 1);
+  for (int i = 0; i < count; ++i) {
+    const PixelBlock& block = blocks[i];
+    const Mask mask = masks[i];
+    if (!block.interior) [[unlikely]] {
+      writeColors(draw, block, out[i], mask);
+      continue;
+    }
+    int32_t* row0 = base0 + block.bx;
+    int32_t* row1 = base1 + block.bx;
+    const Vec4v& in = out[i].color[0];
+    Vec4v c(clamp01(in.x), clamp01(in.y), clamp01(in.z), clamp01(in.w));
+    if constexpr (kBlend == BlendKind::Off) {
+      Int packed = packRgba8(c);
+      if (!simd::all(mask)) packed = simd::select(mask, packed, simd::loadBlockRows(row0, row1));
+      simd::storeBlockRows(row0, row1, packed);
+    } else {
+      const Int stored = simd::loadBlockRows(row0, row1);
+      const Vec4v d = unpackRgba8(stored);
+      if constexpr (kBlend == BlendKind::SourceAlpha) {
+        const Float sf = c.w, df = Float(1.0f) - c.w;
+        c = Vec4v(c.x * sf + d.x * df, c.y * sf + d.y * df, c.z * sf + d.z * df, c.w * sf + d.w * df);
+      } else {
+        c = Vec4v(c.x + d.x, c.y + d.y, c.z + d.z, c.w + d.w);
+      }
+      c = Vec4v(clamp01(c.x), clamp01(c.y), clamp01(c.z), clamp01(c.w));
+      simd::storeBlockRows(row0, row1, simd::select(mask, packRgba8(c), stored));
+    }
+  }
+}
+
+bool isBlend(const BlendState& bs, BlendFactor src, BlendFactor dst) {
+  return bs.srcRgb == src && bs.srcAlpha == src && bs.dstRgb == dst && bs.dstAlpha == dst &&
+         bs.equationRgb == BlendEquation::Add && bs.equationAlpha == BlendEquation::Add;
+}
+
+}  // namespace
+
+ResolvedFragmentOps resolveFragmentOps(const DrawContext& draw) {
+  ResolvedFragmentOps ops;
+  const DepthStencilState& ds = draw.state.depthStencil;
+  const Image* depthImage = draw.target->depth();
+  const bool depthOn = ds.depthTest && depthImage;
+  const bool stencilOn = ds.stencilTest && draw.target->stencil();
+  if (stencilOn || (depthOn && depthImage->format() != Format::Depth24))
+    ops.depthStencil = genericDepthStencil;
+  else if (depthOn)
+    ops.depthStencil = ds.depthWrite ? depth24TestFor<true>(ds.depthFunc) : depth24TestFor<false>(ds.depthFunc);
+
+  ops.writeColors = genericColorWrite;
+  const BlendState& bs = draw.state.blend;
+  const Image* color0 = draw.target->color(0);
+  bool single = color0 && color0->format() == Format::RGBA8;
+  for (int i = 1; i < kMaxColorAttachments; ++i) single = single && !draw.target->color(i);
+  if (single && bs.colorWriteMask == 0xf && !bs.logicOpEnabled) {
+    if (!bs.enabled)
+      ops.writeColors = writeSingleRgba8<BlendKind::Off>;
+    else if (isBlend(bs, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha))
+      ops.writeColors = writeSingleRgba8<BlendKind::SourceAlpha>;
+    else if (isBlend(bs, BlendFactor::One, BlendFactor::One))
+      ops.writeColors = writeSingleRgba8<BlendKind::Additive>;
+  }
+  return ops;
 }
 
 void clearRect(Framebuffer& target, const ClearRequest& request, int x0, int y0, int x1, int y1) {

@@ -33,6 +33,24 @@ simd::Mask stencilTestLanes(const DrawContext& draw, bool frontFacing, const Pix
 // attachment for `mask` lanes.
 void writeColors(const DrawContext& draw, const PixelBlock& block, const FragmentOutput& out, simd::Mask mask);
 
+// The per-fragment operations of one draw resolved once (per primitive) to kernels specialised
+// for its state: depth tests on Depth24 without stencil by compare function and write mask, and
+// single-RGBA8-target colour writes with blending off, SRC_ALPHA / ONE_MINUS_SRC_ALPHA or ONE /
+// ONE. Every other state gets the generic functions above. A specialised kernel gives the same
+// bits as the generic one (same arithmetic in the same order); it only skips the dispatch.
+//
+// The kernels work on a span: `count` blocks of one block row of one tile, in increasing x, each
+// with its own lane mask, which the depth/stencil kernel narrows in place to the passing lanes.
+using DepthStencilFn = void (*)(const DrawContext& draw, bool frontFacing, const PixelBlock* blocks, const simd::Float* z,
+                                simd::Mask* masks, int count);
+using ColorWriteFn = void (*)(const DrawContext& draw, const PixelBlock* blocks, const FragmentOutput* out,
+                              const simd::Mask* masks, int count);
+struct ResolvedFragmentOps {
+  DepthStencilFn depthStencil = nullptr;  // null: neither test applies (every lane passes, nothing written)
+  ColorWriteFn writeColors = nullptr;
+};
+ResolvedFragmentOps resolveFragmentOps(const DrawContext& draw);
+
 // Clears [x0, x1) x [y0, y1) of the requested buffers, honouring write masks.
 void clearRect(Framebuffer& target, const ClearRequest& request, int x0, int y0, int x1, int y1);
 

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 
+#include "core/check.h"
 #include "pipeline/fragment_ops.h"
 #include "pipeline/observer.h"
 
@@ -266,6 +267,173 @@ void rasterizeTriangle(FragmentStage& stage) {
   }
 }
 
+// The uninstrumented triangle path: the fragment pipeline of FragmentStage::shadeBlock<false>,
+// run a span at a time (the covered blocks of one block row of the tile) so each stage is one
+// loop per span: depth/stencil and colour writes resolved once per primitive
+// (resolveFragmentOps), then the shader on each block. Plane evaluation is split
+// into a per-column part (c0 + dx * fx, once per primitive and tile) and a per-row part
+// (dy * fy); the sum is formed in evalPlane's order, so every value is bit-identical to it.
+constexpr int kMaxTileColumns = kTileSize / kBlockWidth;
+
+int laneCount(const Mask* masks, int count) {
+  int n = 0;
+  for (int i = 0; i < count; ++i) n += std::popcount(simd::laneBits(masks[i]));
+  return n;
+}
+
+// Per-thread scratch of the span path (too large for comfort on every call's stack frame).
+struct SpanScratch {
+  Float columnTerms[kMaxTileColumns][2 + kMaxVaryings];
+  Float varyings[kMaxTileColumns][kMaxVaryings];
+  FragmentInput inputs[kMaxTileColumns];
+  FragmentOutput outputs[kMaxTileColumns];
+};
+
+void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, RasterCounters& counters) {
+  static thread_local SpanScratch scratch;
+  const DrawContext& draw = *prim.draw;
+  const Program& program = *draw.program;
+  const ResolvedFragmentOps ops = resolveFragmentOps(draw);
+  const bool early = draw.earlyFragmentTests;
+  const bool alphaTestOn = draw.state.alphaTest.enabled;
+  const bool clampDepth = !draw.state.raster.depthClamp;
+  const bool perspective = draw.anyPerspective;
+  const int varyingCount = draw.varyingCount;
+  const int planeCount = 2 + varyingCount;  // z, 1/w, varyings
+  const int colorOutputs = program.colorOutputCount;
+  uint64_t smoothBits = 0;
+  for (int i = 0; i < varyingCount; ++i)
+    if (program.interpolation[i] == Interpolation::Smooth) smoothBits |= uint64_t(1) << i;
+
+  const int bx0 = r.x0 & ~(kBlockWidth - 1), by0 = r.y0 & ~(kBlockHeight - 1);
+  const int columnCount = (r.x1 - bx0 + kBlockWidth - 1) / kBlockWidth;
+  GLINT_CHECK(columnCount <= kMaxTileColumns);
+  const Plane* planes[2 + kMaxVaryings];
+  planes[0] = &prim.z;
+  planes[1] = &prim.invW;
+  for (int i = 0; i < varyingCount; ++i) planes[2 + i] = &prim.varyings[i];
+
+  Mask columnInside[kMaxTileColumns];
+  for (int c = 0; c < columnCount; ++c) {
+    const int bx = bx0 + c * kBlockWidth;
+    const Float fx = Float(float(bx - prim.refX)) + laneXf();
+    for (int p = 0; p < planeCount; ++p) scratch.columnTerms[c][p] = planes[p]->c0 + planes[p]->dx * fx;
+    const Int px = Int(bx) + laneXi();
+    columnInside[c] = simd::greaterEqual(px, Int(r.x0)) & simd::lessThan(px, Int(r.x1));
+  }
+  for (int c = 0; c < columnCount; ++c) {
+    FragmentInput& in = scratch.inputs[c];
+    in.varyings = scratch.varyings[c];
+    in.frontFacing = prim.frontFacing;
+    in.primitiveId = prim.primitiveId;
+    in.pointCoord = Vec2v(Float(0.0f), Float(0.0f));
+  }
+
+  Int64 laneOffset[3];
+  int64_t minOffset[3], maxOffset[3], blockStepX[3];
+  for (int e = 0; e < 3; ++e) {
+    for (int i = 0; i < kLanes; ++i)
+      laneOffset[e].set(i, prim.edgeStepX[e] * kLaneX[i] + prim.edgeStepY[e] * kLaneY[i]);
+    const int64_t sx = prim.edgeStepX[e] * (kBlockWidth - 1), sy = prim.edgeStepY[e] * (kBlockHeight - 1);
+    minOffset[e] = std::min<int64_t>(0, sx) + std::min<int64_t>(0, sy);
+    maxOffset[e] = std::max<int64_t>(0, sx) + std::max<int64_t>(0, sy);
+    blockStepX[e] = prim.edgeStepX[e] * kBlockWidth;
+  }
+
+  Float rowTerms[2 + kMaxVaryings];
+  PixelBlock blocks[kMaxTileColumns];
+  Mask masks[kMaxTileColumns];
+  Float z[kMaxTileColumns];
+  int columns[kMaxTileColumns];
+
+  for (int by = by0; by < r.y1; by += kBlockHeight) {
+    // Coverage of the row's blocks.
+    const Int py = Int(by) + laneYi();
+    const Mask rowInside = simd::greaterEqual(py, Int(r.y0)) & simd::lessThan(py, Int(r.y1));
+    const bool interiorRow = by + kBlockHeight <= draw.framebufferHeight;
+    int64_t base[3];
+    for (int e = 0; e < 3; ++e) base[e] = prim.edgeC[e] + prim.edgeStepX[e] * bx0 + prim.edgeStepY[e] * by;
+    int count = 0;
+    for (int c = 0; c < columnCount; ++c, base[0] += blockStepX[0], base[1] += blockStepX[1], base[2] += blockStepX[2]) {
+      if (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0) continue;
+      Mask mask = columnInside[c] & rowInside;
+      if (base[0] + minOffset[0] < 0 || base[1] + minOffset[1] < 0 || base[2] + minOffset[2] < 0) {
+        for (int e = 0; e < 3; ++e) mask &= simd::nonNegative(Int64(base[e]) + laneOffset[e]);
+        if (simd::none(mask)) continue;
+      }
+      const int bx = bx0 + c * kBlockWidth;
+      PixelBlock& block = blocks[count];
+      block.bx = bx;
+      block.by = by;
+      block.inside = mask;
+      block.interior = interiorRow && bx + kBlockWidth <= draw.framebufferWidth;
+      masks[count] = mask;
+      columns[count] = c;
+      ++count;
+    }
+    if (count == 0) continue;
+    counters.fragmentsRasterized += laneCount(masks, count);
+
+    const Float fy = Float(float(by - prim.refY)) + laneYf();
+    for (int p = 0; p < planeCount; ++p) rowTerms[p] = planes[p]->dy * fy;
+    for (int i = 0; i < count; ++i) {
+      const Float zi = scratch.columnTerms[columns[i]][0] + rowTerms[0];
+      z[i] = clampDepth ? simd::clamp(zi, Float(0.0f), Float(1.0f)) : zi;
+    }
+    if (early && ops.depthStencil) {
+      ops.depthStencil(draw, prim.frontFacing, blocks, z, masks, count);
+      int kept = 0;
+      for (int i = 0; i < count; ++i) {
+        if (simd::none(masks[i])) continue;
+        blocks[kept] = blocks[i], masks[kept] = masks[i], columns[kept] = columns[i], z[kept] = z[i];
+        ++kept;
+      }
+      count = kept;
+      if (count == 0) continue;
+    }
+
+    // Interpolation and shading.
+    const Float fragY = Float(float(by) + 0.5f) + laneYf();
+    for (int i = 0; i < count; ++i) {
+      const Float* col = scratch.columnTerms[columns[i]];
+      const Float invW = col[1] + rowTerms[1];
+      const Float w = perspective ? Float(1.0f) / invW : Float(1.0f);
+      Float* varyings = scratch.varyings[i];
+      for (int v = 0; v < varyingCount; ++v) {
+        const Float value = col[2 + v] + rowTerms[2 + v];
+        varyings[v] = (smoothBits >> v) & 1 ? value * w : value;
+      }
+      FragmentInput& in = scratch.inputs[i];
+      in.fragCoord = Vec4v(Float(float(blocks[i].bx) + 0.5f) + laneXf(), fragY, z[i], invW);
+      in.coverage = masks[i];
+      FragmentOutput& out = scratch.outputs[i];
+      out.discarded = Mask::none();
+      out.depth = z[i];
+      for (int k = 0; k < colorOutputs; ++k) out.color[k] = Vec4v(Float(0.0f));
+    }
+    const FragmentShader& shader = *program.fragment;
+    for (int i = 0; i < count; ++i) shader.run(scratch.inputs[i], scratch.outputs[i]);
+    counters.fragmentsShaded += laneCount(masks, count);
+
+    // Discard, alpha test, late depth/stencil, colour writes.
+    const FragmentOutput* outputs = scratch.outputs;
+    if (program.mayDiscard || alphaTestOn || (!early && ops.depthStencil)) {
+      // Late tests need the outputs beside their blocks: test in place, without compaction.
+      for (int i = 0; i < count; ++i) {
+        masks[i] &= ~outputs[i].discarded;
+        if (alphaTestOn) masks[i] = alphaTest(draw.state.alphaTest, outputs[i].color[0].w, masks[i]);
+      }
+      if (!early && ops.depthStencil) {
+        for (int i = 0; i < count; ++i)
+          z[i] = program.writesDepth ? simd::clamp(outputs[i].depth, Float(0.0f), Float(1.0f)) : z[i];
+        ops.depthStencil(draw, prim.frontFacing, blocks, z, masks, count);
+      }
+    }
+    ops.writeColors(draw, blocks, outputs, masks, count);
+    counters.pixelsWritten += laneCount(masks, count);
+  }
+}
+
 void rasterizeLine(FragmentStage& stage) {
   const RasterPrimitive& prim = stage.prim;
   const TileRect& r = stage.rect;
@@ -342,7 +510,12 @@ void rasterizePrimitive(const RasterPrimitive& prim, const TileRect& tile, Raste
   if (rect.x0 >= rect.x1 || rect.y0 >= rect.y1) return;
   FragmentStage stage{prim, *prim.draw, rect, counters, prim.draw->earlyFragmentTests, prim.draw->instrumented};
   switch (prim.kind) {
-    case PrimitiveKind::Triangle: rasterizeTriangle(stage); break;
+    case PrimitiveKind::Triangle:
+      if (!stage.instrumented && !prim.draw->state.raster.polygonStipple)
+        rasterizeTriangleFast(prim, rect, counters);
+      else
+        rasterizeTriangle(stage);
+      break;
     case PrimitiveKind::Line: rasterizeLine(stage); break;
     case PrimitiveKind::Point: rasterizePoint(stage); break;
   }
