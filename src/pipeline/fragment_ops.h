@@ -11,8 +11,7 @@ namespace glint::pipeline {
 
 struct PixelBlock {
   int bx = 0, by = 0;     // pixel of lane 0
-  simd::Mask inside;      // lanes inside the framebuffer
-  bool interior = false;  // all lanes inside
+  bool interior = false;  // all lanes inside the framebuffer
 };
 
 // Window depth in [0, 1] to the depth buffer's representation, and back (Depth24: unorm24).

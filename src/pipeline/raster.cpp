@@ -98,7 +98,6 @@ struct FragmentStage {
     PixelBlock block;
     block.bx = bx;
     block.by = by;
-    block.inside = mask;
     block.interior = bx + kBlockWidth <= draw.framebufferWidth && by + kBlockHeight <= draw.framebufferHeight;
     [[maybe_unused]] FragmentBlock record;
 
@@ -281,7 +280,7 @@ int laneCount(const Mask* masks, int count) {
   return n;
 }
 
-// Per-thread scratch of the span path (too large for comfort on every call's stack frame).
+// The span path's per-column state for one primitive in one tile (about 80 KB of stack).
 struct SpanScratch {
   Float columnTerms[kMaxTileColumns][2 + kMaxVaryings];
   Float varyings[kMaxTileColumns][kMaxVaryings];
@@ -290,7 +289,7 @@ struct SpanScratch {
 };
 
 void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, RasterCounters& counters) {
-  static thread_local SpanScratch scratch;
+  SpanScratch scratch;
   const DrawContext& draw = *prim.draw;
   const Program& program = *draw.program;
   const ResolvedFragmentOps ops = resolveFragmentOps(draw);
@@ -304,6 +303,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
   uint64_t smoothBits = 0;
   for (int i = 0; i < varyingCount; ++i)
     if (program.interpolation[i] == Interpolation::Smooth) smoothBits |= uint64_t(1) << i;
+  const bool allSmooth = perspective && smoothBits == (varyingCount == 64 ? ~uint64_t(0) : (uint64_t(1) << varyingCount) - 1);
 
   const int bx0 = r.x0 & ~(kBlockWidth - 1), by0 = r.y0 & ~(kBlockHeight - 1);
   const int columnCount = (r.x1 - bx0 + kBlockWidth - 1) / kBlockWidth;
@@ -365,7 +365,6 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       PixelBlock& block = blocks[count];
       block.bx = bx;
       block.by = by;
-      block.inside = mask;
       block.interior = interiorRow && bx + kBlockWidth <= draw.framebufferWidth;
       masks[count] = mask;
       columns[count] = c;
@@ -383,7 +382,8 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
     if (early && ops.depthStencil) {
       ops.depthStencil(draw, prim.frontFacing, blocks, z, masks, count);
       int kept = 0;
-      for (int i = 0; i < count; ++i) {
+      while (kept < count && simd::any(masks[kept])) ++kept;
+      for (int i = kept; i < count; ++i) {
         if (simd::none(masks[i])) continue;
         blocks[kept] = blocks[i], masks[kept] = masks[i], columns[kept] = columns[i], z[kept] = z[i];
         ++kept;
@@ -399,9 +399,13 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       const Float invW = col[1] + rowTerms[1];
       const Float w = perspective ? Float(1.0f) / invW : Float(1.0f);
       Float* varyings = scratch.varyings[i];
-      for (int v = 0; v < varyingCount; ++v) {
-        const Float value = col[2 + v] + rowTerms[2 + v];
-        varyings[v] = (smoothBits >> v) & 1 ? value * w : value;
+      if (allSmooth) {
+        for (int v = 0; v < varyingCount; ++v) varyings[v] = (col[2 + v] + rowTerms[2 + v]) * w;
+      } else {
+        for (int v = 0; v < varyingCount; ++v) {
+          const Float value = col[2 + v] + rowTerms[2 + v];
+          varyings[v] = (smoothBits >> v) & 1 ? value * w : value;
+        }
       }
       FragmentInput& in = scratch.inputs[i];
       in.fragCoord = Vec4v(Float(float(blocks[i].bx) + 0.5f) + laneXf(), fragY, z[i], invW);
