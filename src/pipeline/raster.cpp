@@ -274,6 +274,16 @@ void rasterizeTriangle(FragmentStage& stage) {
 // (dy * fy); the sum is formed in evalPlane's order, so every value is bit-identical to it.
 constexpr int kMaxTileColumns = kTileSize / kBlockWidth;
 
+// Lanes where base + offset >= 0, for a block's edge value `base` (int64) and its lanes' offsets
+// from it when every |offset| < kNarrowEdgeLimit: clamping -base to +-kNarrowEdgeLimit changes no
+// comparison's outcome, so the test runs on int32 lanes. Edge steps reach 2^32 for triangles
+// across the guard band; those keep the int64 lanes.
+constexpr int64_t kNarrowEdgeLimit = int64_t(1) << 30;
+inline Mask edgeCovers(int64_t base, Int offset) {
+  const int64_t threshold = std::clamp<int64_t>(-base, -kNarrowEdgeLimit, kNarrowEdgeLimit);
+  return simd::greaterEqual(offset, Int(int32_t(threshold)));
+}
+
 int laneCount(const Mask* masks, int count) {
   int n = 0;
   for (int i = 0; i < count; ++i) n += std::popcount(simd::laneBits(masks[i]));
@@ -330,10 +340,16 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
   }
 
   Int64 laneOffset[3];
+  Int narrowOffset[3];
+  bool narrow = true;
   int64_t minOffset[3], maxOffset[3], blockStepX[3];
   for (int e = 0; e < 3; ++e) {
-    for (int i = 0; i < kLanes; ++i)
-      laneOffset[e].set(i, prim.edgeStepX[e] * kLaneX[i] + prim.edgeStepY[e] * kLaneY[i]);
+    for (int i = 0; i < kLanes; ++i) {
+      const int64_t offset = prim.edgeStepX[e] * kLaneX[i] + prim.edgeStepY[e] * kLaneY[i];
+      laneOffset[e].set(i, offset);
+      narrow = narrow && offset < kNarrowEdgeLimit && offset > -kNarrowEdgeLimit;
+      narrowOffset[e].set(i, int32_t(offset));
+    }
     const int64_t sx = prim.edgeStepX[e] * (kBlockWidth - 1), sy = prim.edgeStepY[e] * (kBlockHeight - 1);
     minOffset[e] = std::min<int64_t>(0, sx) + std::min<int64_t>(0, sy);
     maxOffset[e] = std::max<int64_t>(0, sx) + std::max<int64_t>(0, sy);
@@ -358,7 +374,12 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       if (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0) continue;
       Mask mask = columnInside[c] & rowInside;
       if (base[0] + minOffset[0] < 0 || base[1] + minOffset[1] < 0 || base[2] + minOffset[2] < 0) {
-        for (int e = 0; e < 3; ++e) mask &= simd::nonNegative(Int64(base[e]) + laneOffset[e]);
+        if (narrow) [[likely]] {
+          mask &= edgeCovers(base[0], narrowOffset[0]) & edgeCovers(base[1], narrowOffset[1]) &
+                  edgeCovers(base[2], narrowOffset[2]);
+        } else {
+          for (int e = 0; e < 3; ++e) mask &= simd::nonNegative(Int64(base[e]) + laneOffset[e]);
+        }
         if (simd::none(mask)) continue;
       }
       const int bx = bx0 + c * kBlockWidth;
