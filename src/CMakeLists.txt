@@ -31,14 +31,6 @@ if(GLINT_INSPECT_SOURCES AND TARGET glint_render)
   target_link_libraries(glint_inspect PUBLIC glint glint_io glint_render PRIVATE glint_warnings)
 endif()
 
-# The live viewer (SDL2 window): only when SDL2 is installed (Debian libsdl2-dev).
-find_package(SDL2 QUIET)
-file(GLOB GLINT_VIEWER_SOURCES CONFIGURE_DEPENDS viewer/*.cpp)
-if(GLINT_VIEWER_SOURCES AND TARGET glint_inspect AND SDL2_FOUND)
-  add_library(glint_viewer STATIC ${GLINT_VIEWER_SOURCES})
-  target_include_directories(glint_viewer PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(glint_viewer PUBLIC glint_inspect PRIVATE SDL2::SDL2 glint_warnings)
-endif()
 
 # Reflection, refraction, Fresnel: built on the public API only.
 file(GLOB GLINT_TECHNIQUE_SOURCES CONFIGURE_DEPENDS techniques/*.cpp)
@@ -46,6 +38,15 @@ if(GLINT_TECHNIQUE_SOURCES)
   add_library(glint_techniques STATIC ${GLINT_TECHNIQUE_SOURCES})
   target_include_directories(glint_techniques PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(glint_techniques PUBLIC glint glint_io glint_render PRIVATE glint_warnings)
+endif()
+
+# The live viewer (SDL2 window): only when SDL2 is installed (Debian libsdl2-dev).
+find_package(SDL2 QUIET)
+file(GLOB GLINT_VIEWER_SOURCES CONFIGURE_DEPENDS viewer/*.cpp)
+if(GLINT_VIEWER_SOURCES AND TARGET glint_inspect AND TARGET glint_techniques AND SDL2_FOUND)
+  add_library(glint_viewer STATIC ${GLINT_VIEWER_SOURCES})
+  target_include_directories(glint_viewer PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(glint_viewer PUBLIC glint_inspect glint_techniques PRIVATE SDL2::SDL2 glint_warnings)
 endif()
 
 # The OpenGL 1.x / OSMesa drop-in: libOSMesa.so.8.
@@ -57,6 +58,9 @@ if(GLINT_GL_SOURCES)
   target_include_directories(glint_gl PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(glint_gl PRIVATE GL_GLEXT_PROTOTYPES)
   target_link_libraries(glint_gl PRIVATE glint glint_warnings -Wl,--no-undefined)
+  # GLINT_TRACE_PIXEL / GLINT_DUMP / GLINT_STATS (gl/debug_output.cpp). The static libraries'
+  # own symbols stay inside libOSMesa.so.8: it exports the GL and OSMesa ABI only.
+  target_link_libraries(glint_gl PRIVATE glint_inspect -Wl,--exclude-libs,ALL)
 endif()
 
 # GLSL shaders for the programmable pipeline: glslang front end, SPIRV-Tools optimizer, and

@@ -4,14 +4,20 @@
 // program reading it at other times sees the previous frame with both), and the buffer's contents
 // into glint's framebuffer when it is bound, so a program that draws without clearing sees what
 // it put there.
-// Also glFinish, glFlush and OSMesaGetProcAddress's consumer side.
+// Also glFinish, glFlush and OSMesaGetProcAddress's consumer side, and the frame ends of the
+// drop-in's inspection outputs (GLINT_TRACE_PIXEL, GLINT_DUMP, GLINT_STATS; debug_output.h):
+// each glFinish / glFlush ends a frame, and so does releasing or destroying a context that drew.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 #include "gl/context.h"
+#include "gl/debug_output.h"
 
 struct osmesa_context {
+  // Declared first so that it outlives the Device it observes.
+  std::unique_ptr<glint::gl::DebugOutput> debug;  // null unless an inspection variable is set
   glint::gl::GlContext gl;
 };
 
@@ -40,6 +46,10 @@ int channelOrder(GLenum format, int* order) {
     case OSMESA_BGR: order[0] = 2, order[1] = 1, order[2] = 0; return 3;
     default: return 0;
   }
+}
+
+osmesa_context* osmesaOf(GlContext& c) {
+  return reinterpret_cast<osmesa_context*>(reinterpret_cast<char*>(&c) - offsetof(osmesa_context, gl));
 }
 
 uint8_t* userRow(const OsmesaBinding& b, int y) {
@@ -130,15 +140,21 @@ OSMesaContext createContext(GLenum format, int depthBits, int stencilBits, int a
   c.osmesa.accumBits = accumBits > 0 ? 16 : 0;
   c.shared = share ? share->gl.shared : std::make_shared<SharedObjects>();
   c.device = std::make_unique<glint::Device>();
+  ctx->debug = createDebugOutput();
+  if (ctx->debug) ctx->debug->attach(c);
   return ctx;
+}
+
+// The end of a frame: glFinish / glFlush (explicit), or releasing the context.
+void endFrame(GlContext& c, bool explicitEnd) {
+  flushRendering(c);
+  copyToUser(c);
+  if (DebugOutput* debug = osmesaOf(c)->debug.get()) debug->endFrame(c, explicitEnd);
 }
 
 }  // namespace
 
-void syncUserBuffer(GlContext& c) {
-  flushRendering(c);
-  copyToUser(c);
-}
+void syncUserBuffer(GlContext& c) { endFrame(c, false); }
 
 }  // namespace glint::gl
 
@@ -212,6 +228,7 @@ GLINT_GL_API GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buf
         width, height, glint::Format::RGBA8, c.osmesa.depthBits > 0, c.osmesa.stencilBits > 0,
         c.osmesa.depthBits > 24 ? glint::Format::Depth32F : glint::Format::Depth24);
     c.drawSerial = 0;
+    if (ctx->debug) ctx->debug->attach(c);
   }
   copyFromUser(c);
   // The viewport and scissor box start as the window's size when the context is first made
@@ -319,13 +336,13 @@ GLINT_GL_API void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char*
 GLINT_GL_API void GLAPIENTRY glFinish(void) {
   immediate([](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
-    syncUserBuffer(c);
+    endFrame(c, true);
   });
 }
 
 GLINT_GL_API void GLAPIENTRY glFlush(void) {
   immediate([](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
-    syncUserBuffer(c);
+    endFrame(c, true);
   });
 }
