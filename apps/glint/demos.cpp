@@ -1,5 +1,6 @@
 // The demo subcommands: argument parsing and calls into src/techniques, no rendering logic.
 //   glint demo NAME -o out.png [--size WxH] [--depth N] [--frame N] [--eta X] [--cubemap DIR]
+//              [--view NAME] [--stats]
 //   glint demo --list
 //   glint fresnel-plot [--eta X] -o plot.png [--size WxH]
 #include <cstdio>
@@ -7,6 +8,7 @@
 
 #include "cli.h"
 #include "glint/pipeline.h"
+#include "inspect_cli.h"
 #include "io/png.h"
 #include "techniques/demos.h"
 
@@ -22,6 +24,7 @@ struct DemoArguments {
   std::string size;
   bool list = false;
   techniques::DemoOptions options;
+  InspectOptions inspect;
   std::string plotOutput = "fresnel.png";
   std::string plotSize;
   float plotEta = 1.5f;
@@ -53,6 +56,7 @@ void registerDemoCommands(CLI::App& app) {
   a.demo->add_option("--frame", a.options.frame, "dynamic-envmap: animation frame")->check(CLI::NonNegativeNumber)->capture_default_str();
   a.demo->add_option("--eta", a.options.eta, "fresnel: refractive index of the glass")->check(CLI::Range(1.0001, 10.0))->capture_default_str();
   a.demo->add_option("--cubemap", a.options.cubeMapDir, "envmap: directory with px.png nx.png py.png ny.png pz.png nz.png");
+  addInspectOptions(a.demo, a.inspect);
 
   a.plot = app.add_subcommand("fresnel-plot", "Plot Fresnel reflectance (Rs, Rp, mean, Schlick, error) against incidence angle");
   a.plot->add_option("--eta", a.plotEta, "Relative index n2 / n1 (below 1: from the denser side, with TIR)")
@@ -71,10 +75,13 @@ int runDemoCommands() {
     }
     if (!a.size.empty() && !parseSize(a.size, &a.options.width, &a.options.height))
       return fail("--size: expected WxH with 1 <= W, H <= " + std::to_string(scene::kMaxOutputSide) + ", got '" + a.size + "'");
+    if (std::string e = checkDemoInspectOptions(a.inspect); !e.empty()) return fail(e);
     Device device;
-    auto result = techniques::runDemo(a.name, a.options, device);
+    auto result = runDemoInspected(a.name, a.options, device, a.inspect);
     if (!result) return fail(result.error().toString());
-    return writeResult(*result, a.output);
+    const int status = writeResult(*result, a.output);
+    if (status == 0) printInspectStatistics(device, a.inspect, 1);
+    return status;
   }
   if (a.plot && a.plot->parsed()) {
     techniques::DemoOptions options;

@@ -1,8 +1,9 @@
 // The CLI's debugging options and subcommands (see inspect_cli.h): argument parsing and calls
 // into src/inspect and src/viewer.
 //   glint trace [FILE] --pixel X,Y [--size WxH] [--window] [--json]
-//   glint view [FILE] [--size WxH] [--view NAME] [--screenshot PATH --frames N] [--no-hud]
+//   glint view [FILE] [--size WxH] [--view NAME] [--demo NAME] [--screenshot PATH --frames N] [--no-hud]
 #include <cstdio>
+#include <optional>
 
 #include "cli.h"
 #include "inspect/pixel_trace.h"
@@ -34,6 +35,28 @@ io::Image8 renderInspected(render::SceneRenderer& renderer, Device& device, Fram
     return render::readColor(target);
   }
   return inspect::renderSceneView(renderer, device, target, camera, *inspect::parseView(options.view));
+}
+
+std::string checkDemoInspectOptions(const InspectOptions& options) {
+  if (std::string e = checkInspectOptions(options); !e.empty()) return e;
+  if (!options.view.empty() && inspect::viewShading(*inspect::parseView(options.view)) != render::DebugShading::None)
+    return "--view " + options.view +
+           ": demos draw with their own shaders, which do not write this view (use it with `glint render`)";
+  return "";
+}
+
+io::Result<techniques::DemoResult> runDemoInspected(const std::string& name, techniques::DemoOptions options, Device& device,
+                                                    const InspectOptions& inspect) {
+  device.setDetailedStatistics(inspect.stats);
+  device.resetStatistics();
+  std::optional<inspect::ViewCapture> capture;
+  const std::optional<inspect::View> view = inspect.view.empty() ? std::nullopt : inspect::parseView(inspect.view);
+  if (view) options.onImageTarget = [&](Framebuffer& target) { capture.emplace(*view, device, target); };
+  auto result = techniques::runDemo(name, options, device);
+  if (!result || !view) return result;
+  if (!capture || !result->framebuffer) return io::makeError("demo", "--view: demo '" + name + "' has no image framebuffer");
+  result->image = capture->finish();
+  return result;
 }
 
 void printInspectStatistics(const Device& device, const InspectOptions& options, int frames) {
@@ -94,7 +117,6 @@ int runView() {
 #if GLINT_HAVE_VIEWER
   auto view = inspect::parseView(viewArgs.view);
   if (!view) return fail("--view: unknown view '" + viewArgs.view + "' (one of " + inspect::viewNameList() + ")");
-  if (!viewArgs.demo.empty()) return fail("--demo: no demos are built into this glint yet");
   auto scene = loadScene(viewArgs.file);
   if (!scene) return fail(scene.error().toString());
   if (!viewArgs.size.empty() && !parseSize(viewArgs.size, &scene->width, &scene->height))
@@ -104,6 +126,7 @@ int runView() {
   options.screenshot = viewArgs.screenshot;
   options.frames = viewArgs.frames;
   options.hud = !viewArgs.noHud;
+  options.demo = viewArgs.demo;
   std::string error = viewer::runViewer(*scene, options);
   if (!error.empty()) return fail(error);
   return 0;
@@ -126,7 +149,7 @@ void registerInspectCommands(CLI::App& app) {
   viewCommand->add_option("FILE", viewArgs.file, "Scene file or OBJ model; omit for the default scene");
   viewCommand->add_option("--size", viewArgs.size, "Window size WxH");
   viewCommand->add_option("--view", viewArgs.view, "Initial debug view: " + inspect::viewNameList())->capture_default_str();
-  viewCommand->add_option("--demo", viewArgs.demo, "Show a built-in demo instead of a scene");
+  viewCommand->add_option("--demo", viewArgs.demo, "Start with a built-in demo (glint demo --list) instead of the scene; N / B switch");
   viewCommand->add_option("--screenshot", viewArgs.screenshot,
                           "Write the window's contents to this PNG (after --frames frames, or on key P) ");
   viewCommand->add_option("--frames", viewArgs.frames, "Quit after this many frames (0: run until closed)");

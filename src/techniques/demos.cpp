@@ -238,9 +238,17 @@ namespace {
 
 std::unique_ptr<Framebuffer> newTarget(int w, int h) { return Framebuffer::create(w, h, Format::RGBA8, true, true); }
 
+// The framebuffer that becomes the demo's image, shown to DemoOptions::onImageTarget before
+// anything is drawn into it.
+std::unique_ptr<Framebuffer> imageTarget(const DemoOptions& o, int w, int h) {
+  auto fb = newTarget(w, h);
+  if (o.onImageTarget) o.onImageTarget(*fb);
+  return fb;
+}
+
 // The image with alpha forced opaque (blended passes leave alpha < 1 where the scene had none).
-DemoResult finish(Framebuffer& fb, std::string report) {
-  DemoResult r{render::readColor(fb), std::move(report)};
+DemoResult finish(std::unique_ptr<Framebuffer> fb, std::string report) {
+  DemoResult r{render::readColor(*fb), std::move(report), std::move(fb)};
   for (size_t i = 3; i < r.image.rgba.size(); i += 4) r.image.rgba[i] = 255;
   return r;
 }
@@ -251,7 +259,7 @@ DemoResult finish(Framebuffer& fb, std::string report) {
 DemoResult demoMirror(const DemoOptions& o, Device& device) {
   MirrorScene ms = mirrorDemoScene();
   auto renderer = makeRenderer(ms.scene);
-  auto fb = newTarget(o.width, o.height);
+  auto fb = imageTarget(o, o.width, o.height);
   const render::CameraView camera = sceneCamera(ms.scene, o.width, o.height);
   device.resetStatistics();
   auto costs = renderStencilMirrors(device, *fb, *renderer, camera, ms.mirrors);
@@ -259,7 +267,7 @@ DemoResult demoMirror(const DemoOptions& o, Device& device) {
   const float k = labelScale(o.height);
   c.label(10 * k, 10 * k, "PLANAR MIRROR: STENCIL + REFLECTION MATRIX + CLIP PLANE", k);
   c.draw(device, *fb);
-  return finish(*fb, "planar mirror by stencil (1 reflection; the purple cylinder stands behind the mirror and is clipped "
+  return finish(std::move(fb), "planar mirror by stencil (1 reflection; the purple cylinder stands behind the mirror and is clipped "
                      "out of the reflection)\n" +
                          costTable(costs));
 }
@@ -267,7 +275,7 @@ DemoResult demoMirror(const DemoOptions& o, Device& device) {
 DemoResult demoRecursiveMirrors(const DemoOptions& o, Device& device) {
   MirrorScene ms = facingMirrorsScene(false);
   auto renderer = makeRenderer(ms.scene);
-  auto fb = newTarget(o.width, o.height);
+  auto fb = imageTarget(o, o.width, o.height);
   const render::CameraView camera = sceneCamera(ms.scene, o.width, o.height);
   MirrorOptions mo;
   mo.maxDepth = std::clamp(o.depth, 0, 250);
@@ -276,7 +284,7 @@ DemoResult demoRecursiveMirrors(const DemoOptions& o, Device& device) {
   const float k = labelScale(o.height);
   c.label(10 * k, 10 * k, format("FACING MIRRORS, DEPTH %d (STENCIL VALUE = LEVEL)", mo.maxDepth), k);
   c.draw(device, *fb);
-  return finish(*fb, format("two facing mirrors, recursion depth %d\n", mo.maxDepth) + costTable(costs));
+  return finish(std::move(fb), format("two facing mirrors, recursion depth %d\n", mo.maxDepth) + costTable(costs));
 }
 
 DemoResult demoMirrorTexture(const DemoOptions& o, Device& device) {
@@ -301,7 +309,7 @@ DemoResult demoMirrorTexture(const DemoOptions& o, Device& device) {
   const ImageDifference inMirror = compareImages(a, b, 8, &mask);
   const ImageDifference whole = compareImages(a, b, 8);
 
-  auto fb = newTarget(o.width, o.height);
+  auto fb = imageTarget(o, o.width, o.height);
   ClearRequest clear;
   clear.color = true;
   clear.colorValue = Vec4(0.1f, 0.1f, 0.12f, 1.0f);
@@ -331,7 +339,7 @@ DemoResult demoMirrorTexture(const DemoOptions& o, Device& device) {
     y += 11 * k;
   }
   c.draw(device, *fb);
-  return finish(*fb, format("stencil mirror vs render-to-texture mirror (%dx%d each)\n"
+  return finish(std::move(fb), format("stencil mirror vs render-to-texture mirror (%dx%d each)\n"
                             "in the mirror (%zu pixels): mean |diff| %.3f/255, max %d/255, %.2f%% of pixels differ by more "
                             "than 8\nwhole image: mean |diff| %.3f/255, max %d/255\n"
                             "time: stencil %.1f ms, texture %.1f ms\n",
@@ -392,7 +400,7 @@ io::Result<DemoResult> demoEnvmap(const DemoOptions& o, Device& device) {
   auto cube = environmentFor(o);
   if (!cube) return cube.error();
   const int w = o.width, h = o.height;
-  auto fb = newTarget(w, h);
+  auto fb = imageTarget(o, w, h);
   const render::CameraView camera = lookCamera(Vec3(0.0f, 0.9f, 7.2f), Vec3(0.0f, 0.1f, 0.0f), 38.0f, w, h);
   clearTarget(device, *fb);
   drawSkybox(device, *fb, camera, *cube);
@@ -441,7 +449,7 @@ io::Result<DemoResult> demoEnvmap(const DemoOptions& o, Device& device) {
     c.label(p.x, p.y, names[i], ks);
   }
   c.draw(device, *fb);
-  return finish(*fb, std::string("static cube map (") + (o.cubeMapDir.empty() ? "procedural sky" : o.cubeMapDir) +
+  return finish(std::move(fb), std::string("static cube map (") + (o.cubeMapDir.empty() ? "procedural sky" : o.cubeMapDir) +
                          ", mipmapped) reflected per pixel by a sphere and a torus; the right sphere uses "
                          "a 256^2 sphere map made from the cube map for this view, with per-vertex GL_SPHERE_MAP texgen\n");
 }
@@ -499,7 +507,7 @@ DemoResult demoDynamicEnvmap(const DemoOptions& o, Device& device) {
   auto t1 = std::chrono::steady_clock::now();
   const uint64_t faceFragments = device.statistics().fragmentsShaded;
 
-  auto fb = newTarget(w, h);
+  auto fb = imageTarget(o, w, h);
   const render::CameraView camera = lookCamera(Vec3(0.0f, 2.9f, 7.8f), Vec3(0.0f, 0.9f, 0.0f), 40.0f, w, h);
   clearTarget(device, *fb);
   drawSkybox(device, *fb, camera, sky);
@@ -537,7 +545,7 @@ DemoResult demoDynamicEnvmap(const DemoOptions& o, Device& device) {
   }
   c.label(10 * k, 10 * k, format("DYNAMIC CUBE MAP, FRAME %d: 6 RENDERS FROM THE SPHERE'S CENTRE", o.frame), k);
   c.draw(device, *fb);
-  return finish(*fb, format("dynamic cube map, frame %d: 6 faces of %d^2 rendered from the sphere centre in %.1f ms "
+  return finish(std::move(fb), format("dynamic cube map, frame %d: 6 faces of %d^2 rendered from the sphere centre in %.1f ms "
                             "(%llu fragments), main view %.1f ms\n",
                             o.frame, dynamic.size(), std::chrono::duration<double, std::milli>(t1 - t0).count(),
                             (unsigned long long)faceFragments, std::chrono::duration<double, std::milli>(t2 - t1).count()));
@@ -546,7 +554,7 @@ DemoResult demoDynamicEnvmap(const DemoOptions& o, Device& device) {
 DemoResult demoRefraction(const DemoOptions& o, Device& device) {
   const int w = o.width, h = o.height;
   const Texture sky = makeSkyCubeMap(skySize(o.height));
-  auto fb = newTarget(w, h);
+  auto fb = imageTarget(o, w, h);
   const render::CameraView camera = lookCamera(Vec3(0.0f, 0.5f, 9.0f), Vec3(0.0f, 0.15f, 0.0f), 36.0f, w, h);
   clearTarget(device, *fb);
   drawSkybox(device, *fb, camera, sky);
@@ -587,7 +595,7 @@ DemoResult demoRefraction(const DemoOptions& o, Device& device) {
   c.label(10 * k, 22 * k, format("TIR (PINK) PAST THE CRITICAL ANGLE %.1f DEG", criticalAngle(1.33f, 1.0f) * 180.0f / kPi),
           k);
   c.draw(device, *fb);
-  return finish(*fb, format("refraction through spheres (entry and exit interfaces): water 1.33, glass 1.5, dispersion "
+  return finish(std::move(fb), format("refraction through spheres (entry and exit interfaces): water 1.33, glass 1.5, dispersion "
                             "1.45/1.52/1.62, air bubble in water (total internal reflection beyond %.2f degrees, tinted)\n",
                             criticalAngle(1.33f, 1.0f) * 180.0f / kPi));
 }
@@ -611,7 +619,7 @@ DemoResult demoFresnel(const DemoOptions& o, Device& device) {
     panels[i] = render::readColor(*fb);
   }
   const ImageDifference d = compareImages(panels[0], panels[1], 4);
-  auto fb = newTarget(w, h);
+  auto fb = imageTarget(o, w, h);
   clearTarget(device, *fb);
   device.flush();
   uploadColor(panels[0], *fb, 0, 0);
@@ -636,7 +644,7 @@ DemoResult demoFresnel(const DemoOptions& o, Device& device) {
   c.label(float(w) - 8 * ks - Canvas::textWidth("|EXACT - SCHLICK| X20", ks), float(h - ih) - 20 * ks, "|EXACT - SCHLICK| X20", ks);
   c.label(10 * ks, float(h) - 18 * ks, format("MEAN |DIFF| %.2f/255, MAX %d/255", d.meanAbsolute, d.maxAbsolute), ks);
   c.draw(device, *fb);
-  return finish(*fb, format("glass sphere (n = %.3f) mixing reflection and refraction: exact Fresnel (left) vs Schlick "
+  return finish(std::move(fb), format("glass sphere (n = %.3f) mixing reflection and refraction: exact Fresnel (left) vs Schlick "
                             "(right); image difference mean %.3f/255, max %d/255, %.2f%% of pixels differ by more than 4\n",
                             o.eta, d.meanAbsolute, d.maxAbsolute, 100.0 * d.fractionAbove));
 }
@@ -798,7 +806,7 @@ DemoResult demoShading(const DemoOptions& o, Device& device) {
       {"DIFFUSE KD*MAX(N.L,0)", false, false, kDiffuse},
       {"SPECULAR KS*(N.H)^40", false, false, kSpecular},
   };
-  auto fb = newTarget(w, h);
+  auto fb = imageTarget(o, w, h);
   clearTarget(device, *fb);
   device.flush();
   const float k = labelScale(h);
@@ -820,7 +828,7 @@ DemoResult demoShading(const DemoOptions& o, Device& device) {
   c.fillRect(float(pw) - 1.0f, 0.0f, float(pw) + 1.0f, float(h), Vec4(0.0f, 0.0f, 0.0f, 1.0f));
   c.fillRect(float(2 * pw) - 1.0f, 0.0f, float(2 * pw) + 1.0f, float(h), Vec4(0.0f, 0.0f, 0.0f, 1.0f));
   c.draw(device, *fb);
-  return finish(*fb, format("one torus (%zu triangles), point light: flat (face normals, provoking vertex), Gouraud "
+  return finish(std::move(fb), format("one torus (%zu triangles), point light: flat (face normals, provoking vertex), Gouraud "
                             "(Blinn-Phong per vertex), Phong (per pixel); below, the per-pixel terms alone\n",
                             torus.triangleCount()));
 }
@@ -957,7 +965,7 @@ DemoResult demoTextures(const DemoOptions& o, Device& device) {
   }
   tinted.touch();
 
-  auto fb = newTarget(w, h);
+  auto fb = imageTarget(o, w, h);
   clearTarget(device, *fb);
   device.flush();
   Canvas c;
@@ -1039,7 +1047,7 @@ DemoResult demoTextures(const DemoOptions& o, Device& device) {
   }
   c.fillRect(0.0f, float(bandH) - 1.0f, float(w), float(bandH) + 1.0f, Vec4(0.0f, 0.0f, 0.0f, 1.0f));
   c.draw(device, *fb);
-  return finish(*fb, "wrap modes on texture coordinates [-1, 2] (above); below, one floor plane with a strip per "
+  return finish(std::move(fb), "wrap modes on texture coordinates [-1, 2] (above); below, one floor plane with a strip per "
                      "minification filter and the mip levels of a tinted copy (level 0 red, 1 orange, 2 yellow, ...)\n");
 }
 

@@ -5,6 +5,8 @@
 // Consumes the techniques and render::SceneRenderer; called by apps/glint/demos.cpp and tests.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -24,11 +26,16 @@ struct DemoOptions {
   int frame = 0;            // dynamic-envmap: animation frame (120 frames per loop)
   float eta = 1.5f;         // fresnel, fresnel-plot: index of the glass (light comes from n = 1)
   std::string cubeMapDir;   // envmap: px.png nx.png py.png ny.png pz.png nz.png instead of the sky
+  // Called with the framebuffer that becomes the image, before anything is drawn into it (the
+  // CLI's --view attaches its debug-view recorder there). Demos made of panels paste the panels
+  // into it, so for them it sees the pasting and the labels.
+  std::function<void(Framebuffer&)> onImageTarget;
 };
 
 struct DemoResult {
   io::Image8 image;
   std::string report;
+  std::unique_ptr<Framebuffer> framebuffer;  // the image's framebuffer (depth, stencil), when kept
 };
 
 struct DemoInfo {

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "inspect/canvas.h"
 #include "inspect/statistics.h"
 #include "io/png.h"
 #include "render/scene_renderer.h"
+#include "techniques/demos.h"
 
 namespace glint::viewer {
 
@@ -72,6 +74,22 @@ std::string writeScreenshot(const Sdl& sdl, int width, int height, const std::st
   return "";
 }
 
+// One frame of demo `name` at the window's size, as `glint demo NAME --view VIEW` renders it.
+io::Result<io::Image8> renderDemoView(const std::string& name, int width, int height, int frame, inspect::View view,
+                                      Device& device) {
+  techniques::DemoOptions o;
+  o.width = width;
+  o.height = height;
+  o.frame = frame;
+  std::optional<inspect::ViewCapture> capture;
+  if (view != inspect::View::Color)
+    o.onImageTarget = [&](Framebuffer& target) { capture.emplace(view, device, target); };
+  auto result = techniques::runDemo(name, o, device);
+  if (!result) return result.error();
+  if (capture && result->framebuffer) return capture->finish();
+  return std::move(result->image);
+}
+
 }  // namespace
 
 std::string runViewer(const scene::SceneDescription& scene, const ViewerOptions& options) {
@@ -88,6 +106,20 @@ std::string runViewer(const scene::SceneDescription& scene, const ViewerOptions&
   // RGBA bytes in memory (io::Image8's layout) are ABGR8888 on little-endian machines.
   sdl.texture = SDL_CreateTexture(sdl.renderer, SDL_PIXELFORMAT_ABGR8888, SDL_TEXTUREACCESS_STREAMING, width, height);
   if (!sdl.texture) return std::string("SDL texture: ") + SDL_GetError();
+
+  // What is shown: -1 the scene, else an index into the demo list (N / B step through both).
+  const auto demos = techniques::demoList();
+  int source = -1;
+  if (!options.demo.empty()) {
+    for (size_t i = 0; i < demos.size(); ++i)
+      if (options.demo == demos[i].name) source = int(i);
+    if (source < 0) {
+      std::string known;
+      for (const techniques::DemoInfo& d : demos) known += std::string(known.empty() ? "" : ", ") + d.name;
+      return "--demo: unknown demo '" + options.demo + "' (known: " + known + ")";
+    }
+  }
+  int demoFrame = 0;  // animation frame of the demo shown, from 0 when it is selected
 
   Device device;
   device.setDetailedStatistics(true);
@@ -131,6 +163,11 @@ std::string runViewer(const scene::SceneDescription& scene, const ViewerOptions&
           if (k >= SDLK_0 && k <= SDLK_9) view = kKeyViews[k - SDLK_0];
           if (k == SDLK_v) view = inspect::kAllViews[(int(view) + 1) % std::size(inspect::kAllViews)];
           if (k == SDLK_h) hud = !hud;
+          if (k == SDLK_n || k == SDLK_b) {
+            const int count = int(demos.size()) + 1;  // the scene and each demo
+            source = (source + 1 + (k == SDLK_n ? 1 : count - 1)) % count - 1;
+            demoFrame = 0;
+          }
           if (k == SDLK_r) orbit = Orbit::from(scene.camera);
           if (k == SDLK_p && !options.screenshot.empty()) screenshot = true;
           if (k == SDLK_q || k == SDLK_ESCAPE) running = false;
@@ -141,13 +178,23 @@ std::string runViewer(const scene::SceneDescription& scene, const ViewerOptions&
     }
     if (!running) break;
 
-    render::CameraView camera = sceneCamera;
-    if (orbit.moved) {
-      camera.eye = orbit.eye();
-      camera.viewFromWorld = lookAt(camera.eye, orbit.target, orbit.up);
-    }
     device.resetStatistics();
-    io::Image8 image = inspect::renderSceneView(**renderer, device, *framebuffer, camera, view);
+    io::Image8 image;
+    // Demos draw with their own shaders: views that need the scene's debug shading show colour.
+    const bool demoLacksView = source >= 0 && inspect::viewShading(view) != render::DebugShading::None;
+    if (source < 0) {
+      render::CameraView camera = sceneCamera;
+      if (orbit.moved) {
+        camera.eye = orbit.eye();
+        camera.viewFromWorld = lookAt(camera.eye, orbit.target, orbit.up);
+      }
+      image = inspect::renderSceneView(**renderer, device, *framebuffer, camera, view);
+    } else {
+      auto shown = renderDemoView(demos[size_t(source)].name, width, height, demoFrame++,
+                                  demoLacksView ? inspect::View::Color : view, device);
+      if (!shown) return shown.error().toString();
+      image = std::move(*shown);
+    }
     const Statistics stats = device.statistics();
 
     const auto now = std::chrono::steady_clock::now();
@@ -155,8 +202,10 @@ std::string runViewer(const scene::SceneDescription& scene, const ViewerOptions&
     last = now;
     fps = fps == 0.0 ? 1.0 / std::max(seconds, 1e-6) : fps * 0.8 + 0.2 / std::max(seconds, 1e-6);
     if (hud) {
-      char title[96];
-      std::snprintf(title, sizeof title, "%.1f FPS  VIEW %s  (KEYS 0-9 V H R P Q)", fps, inspect::viewName(view));
+      char title[160];
+      std::snprintf(title, sizeof title, "%.1f FPS  %s  VIEW %s%s  (KEYS 0-9 V N B H R P Q)", fps,
+                    source < 0 ? "SCENE" : demos[size_t(source)].name, inspect::viewName(view),
+                    demoLacksView ? " (N/A FOR DEMOS)" : "");
       const std::string text = std::string(title) + "\n" + inspect::formatStatisticsShort(stats);
       const int h = 5 * inspect::kLineAdvance + 6;
       inspect::shadeRect(image, 0, height - h, width, h, inspect::Rgb{0, 0, 0}, 0.65f);

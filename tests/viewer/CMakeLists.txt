@@ -8,3 +8,10 @@ if(TARGET glint_viewer AND TARGET glint_cli)
                    ${CMAKE_CURRENT_BINARY_DIR}/out)
   set_tests_properties(viewer_xvfb PROPERTIES LABELS viewer TIMEOUT 180)
 endif()
+# `glint demo --view / --stats` (no window needed).
+if(TARGET glint_cli AND TARGET glint_image_compare)
+  add_test(NAME cli_demo_views
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_view_test.sh $<TARGET_FILE:glint_cli> $<TARGET_FILE:glint_image_compare>
+                   ${CMAKE_CURRENT_BINARY_DIR}/out_demo)
+  set_tests_properties(cli_demo_views PROPERTIES LABELS "unit;viewer" TIMEOUT 180)
+endif()

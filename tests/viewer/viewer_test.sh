@@ -68,10 +68,55 @@ sleep 0.3
 shoot hud
 "$compare" differ "$out/hud.png" "$out/offline_depth.png"
 
-xdotool key q
-for _ in $(seq 200); do kill -0 "$viewer" 2>/dev/null || break; sleep 0.05; done
-wait "$viewer"
-status=$?
-viewer=""
-[ "$status" -eq 0 ] || { echo "viewer exited with $status"; exit 1; }
+# Q quits with status 0.
+quit_viewer() {
+  xdotool key q
+  for _ in $(seq 200); do kill -0 "$viewer" 2>/dev/null || break; sleep 0.05; done
+  local status=0
+  wait "$viewer" || status=$?
+  viewer=""
+  [ "$status" -eq 0 ] || { echo "viewer exited with $status"; cat "$out/viewer.log"; exit 1; }
+}
+quit_viewer
+
+# Demos: `glint view --demo NAME` shows what `glint demo NAME --view V` renders at the window's
+# size; N / B step through the demos and the scene, the view keys still apply.
+"$glint" demo mirror --size $size --view overdraw -o "$out/offline_demo_overdraw.png" >/dev/null
+"$glint" demo recursive-mirrors --size $size --view depth -o "$out/offline_demo_next_depth.png" >/dev/null
+"$glint" view --demo mirror --view overdraw --size $size --no-hud --screenshot "$out/shot.png" >"$out/viewer.log" 2>&1 &
+viewer=$!
+window=$(timeout 60 xdotool search --sync --name "glint view" | head -1)
+xdotool windowfocus --sync "$window" || true
+sleep 0.5
+shoot demo_overdraw
+"$compare" same "$out/demo_overdraw.png" "$out/offline_demo_overdraw.png"
+xwd -root -silent -out "$out/screen_demo.xwd"
+"$compare" screen "$out/screen_demo.xwd" "$out/demo_overdraw.png"
+
+xdotool key n  # the next demo
+sleep 0.3
+xdotool key 2  # depth view
+sleep 0.5
+shoot demo_next_depth
+"$compare" same "$out/demo_next_depth.png" "$out/offline_demo_next_depth.png"
+
+xdotool key b
+sleep 0.3
+xdotool key b  # back past the first demo: the scene
+sleep 0.5
+shoot demo_back_to_scene
+"$compare" same "$out/demo_back_to_scene.png" "$out/offline_depth.png"
+
+xdotool key n  # the first demo again, with the overlay naming it
+sleep 0.3
+xdotool key h
+sleep 0.5
+shoot demo_hud
+"$compare" differ "$out/demo_hud.png" "$out/demo_next_depth.png"
+quit_viewer
+
+if "$glint" view --demo no-such-demo --size $size --frames 1 >"$out/bad_demo.log" 2>&1; then
+  echo "an unknown demo should fail"; exit 1
+fi
+grep -q "unknown demo 'no-such-demo'" "$out/bad_demo.log"
 echo "1 passed, 0 failed"
