@@ -554,6 +554,95 @@ GLINT_GL_API void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum fo
 }
 
 // ---------------------------------------------------------------------------------------------
+// Compressed images (GL 1.3, section 3.8.3). glint has no compressed formats
+// (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0; the generic GL_COMPRESSED_* internal formats of
+// glTexImage are stored uncompressed), so no internal format is acceptable and every call only
+// sets an error. Which error follows Mesa's order of checks, found with
+// tests/oracle/programs/errors_compressed_textures.c: glCompressedTexImage* reject the internal
+// format (INVALID_ENUM) before anything else; glCompressedTexSubImage* reject the target
+// (INVALID_ENUM; there are no compressed 1D formats, so 1D targets too), then a 3D sub-image
+// (INVALID_OPERATION: no format is compressed in 3D), then generic compressed formats
+// (INVALID_ENUM), then the mismatch with the image's uncompressed format (INVALID_OPERATION);
+// glGetCompressedTexImage rejects the target (INVALID_ENUM), the level (INVALID_VALUE), a missing
+// image (INVALID_VALUE; a missing cube face is silently ignored) and an uncompressed image
+// (INVALID_OPERATION). These are listed in display lists like the uncompressed ones.
+
+namespace {
+
+bool isGenericCompressedFormat(GLenum format) {
+  switch (format) {
+    case GL_COMPRESSED_ALPHA: case GL_COMPRESSED_LUMINANCE: case GL_COMPRESSED_LUMINANCE_ALPHA:
+    case GL_COMPRESSED_INTENSITY: case GL_COMPRESSED_RGB: case GL_COMPRESSED_RGBA:
+      return true;
+    default: return false;
+  }
+}
+
+void compressedTexImage(GlContext& c) {
+  if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
+  setError(c, GL_INVALID_ENUM);
+}
+
+void compressedTexSubImage(GlContext& c, int dims, GLenum target, GLenum format) {
+  if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
+  const bool cubeFace = target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
+  const bool targetOk = (dims == 2 && (target == GL_TEXTURE_2D || cubeFace)) || (dims == 3 && target == GL_TEXTURE_3D);
+  if (!targetOk) return setError(c, GL_INVALID_ENUM);
+  if (dims == 3) return setError(c, GL_INVALID_OPERATION);
+  if (isGenericCompressedFormat(format)) return setError(c, GL_INVALID_ENUM);
+  setError(c, GL_INVALID_OPERATION);
+}
+
+}  // namespace
+
+GLINT_GL_API void GLAPIENTRY glCompressedTexImage1D(GLenum target, GLint level, GLenum internalformat, GLsizei width,
+                                                    GLint border, GLsizei imageSize, const GLvoid* data) {
+  imageCommand(target, [=](GlContext& c) { compressedTexImage(c); });
+}
+GLINT_GL_API void GLAPIENTRY glCompressedTexImage2D(GLenum target, GLint level, GLenum internalformat, GLsizei width,
+                                                    GLsizei height, GLint border, GLsizei imageSize, const GLvoid* data) {
+  imageCommand(target, [=](GlContext& c) { compressedTexImage(c); });
+}
+GLINT_GL_API void GLAPIENTRY glCompressedTexImage3D(GLenum target, GLint level, GLenum internalformat, GLsizei width,
+                                                    GLsizei height, GLsizei depth, GLint border, GLsizei imageSize,
+                                                    const GLvoid* data) {
+  imageCommand(target, [=](GlContext& c) { compressedTexImage(c); });
+}
+GLINT_GL_API void GLAPIENTRY glCompressedTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width,
+                                                       GLenum format, GLsizei imageSize, const GLvoid* data) {
+  listable([=](GlContext& c) { compressedTexSubImage(c, 1, target, format); });
+}
+GLINT_GL_API void GLAPIENTRY glCompressedTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                                                       GLsizei width, GLsizei height, GLenum format, GLsizei imageSize,
+                                                       const GLvoid* data) {
+  listable([=](GlContext& c) { compressedTexSubImage(c, 2, target, format); });
+}
+GLINT_GL_API void GLAPIENTRY glCompressedTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                                                       GLint zoffset, GLsizei width, GLsizei height, GLsizei depth,
+                                                       GLenum format, GLsizei imageSize, const GLvoid* data) {
+  listable([=](GlContext& c) { compressedTexSubImage(c, 3, target, format); });
+}
+GLINT_GL_API void GLAPIENTRY glGetCompressedTexImage(GLenum target, GLint level, GLvoid* img) {
+  immediate([&](GlContext& c) {
+    if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
+    TextureObject* t = boundTexture(c, target);
+    if (!t || isProxy(target) || target == GL_TEXTURE_CUBE_MAP) return setError(c, GL_INVALID_ENUM);
+    if (level < 0 || level >= maxLevelsFor(targetIndex(target))) return setError(c, GL_INVALID_VALUE);
+    const bool cubeFace = target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_3D;
+    const bool present = level < t->texture.levelCount() && !t->texture.level(level, faceOf(target)).empty();
+    if (!present) return cubeFace ? void() : setError(c, GL_INVALID_VALUE);
+    setError(c, GL_INVALID_OPERATION);  // every glint image is uncompressed
+  });
+}
+GLINT_GL_ALIAS(glCompressedTexImage1DARB, glCompressedTexImage1D);
+GLINT_GL_ALIAS(glCompressedTexImage2DARB, glCompressedTexImage2D);
+GLINT_GL_ALIAS(glCompressedTexImage3DARB, glCompressedTexImage3D);
+GLINT_GL_ALIAS(glCompressedTexSubImage1DARB, glCompressedTexSubImage1D);
+GLINT_GL_ALIAS(glCompressedTexSubImage2DARB, glCompressedTexSubImage2D);
+GLINT_GL_ALIAS(glCompressedTexSubImage3DARB, glCompressedTexSubImage3D);
+GLINT_GL_ALIAS(glGetCompressedTexImageARB, glGetCompressedTexImage);
+
+// ---------------------------------------------------------------------------------------------
 // Parameters
 
 namespace {
