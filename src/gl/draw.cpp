@@ -132,6 +132,8 @@ FfCombineSource combineSource(GLenum s) {
     case GL_PRIMARY_COLOR: return FfCombineSource::PrimaryColor;
     case GL_PREVIOUS: return FfCombineSource::Previous;
     case GL_TEXTURE: return FfCombineSource::Texture;
+    case GL_ZERO: return FfCombineSource::Zero;
+    case GL_ONE: return FfCombineSource::One;
     default:
       if (s >= GL_TEXTURE0 && s < GL_TEXTURE0 + kMaxTextureUnits) return ffTextureUnitSource(int(s - GL_TEXTURE0));
       return FfCombineSource::Texture;

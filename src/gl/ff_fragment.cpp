@@ -33,6 +33,8 @@ Vec4v combineSource(FfCombineSource source, const FfCombineInputs& in) {
     case FfCombineSource::Constant: return splat(in.constant);
     case FfCombineSource::PrimaryColor: return *in.primary;
     case FfCombineSource::Previous: return *in.previous;
+    case FfCombineSource::Zero: return Vec4v(Float(0.0f));
+    case FfCombineSource::One: return Vec4v(Float(1.0f));
     default: break;
   }
   int unit = int(source) - int(FfCombineSource::Texture0);

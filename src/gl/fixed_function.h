@@ -125,7 +125,8 @@ enum class FfBaseFormat : uint8_t { Alpha, Luminance, LuminanceAlpha, Intensity,
 enum class FfTexEnvMode : uint8_t { Modulate, Decal, Blend, Replace, Add, Combine };
 enum class FfCombineFunc : uint8_t { Replace, Modulate, Add, AddSigned, Interpolate, Subtract, Dot3Rgb, Dot3Rgba };
 // GL_SOURCEn_RGB / GL_SOURCEn_ALPHA. Texture0 + n is GL_TEXTUREn (ARB_texture_env_crossbar, GL 1.4).
-enum class FfCombineSource : uint8_t { Texture, Constant, PrimaryColor, Previous, Texture0 = 8 };
+// Zero / One: GL_ZERO / GL_ONE (ATI_texture_env_combine3, accepted as Mesa accepts them).
+enum class FfCombineSource : uint8_t { Texture, Constant, PrimaryColor, Previous, Zero, One, Texture0 = 8 };
 inline constexpr FfCombineSource ffTextureUnitSource(int unit) { return FfCombineSource(int(FfCombineSource::Texture0) + unit); }
 enum class FfCombineOperand : uint8_t { SrcColor, OneMinusSrcColor, SrcAlpha, OneMinusSrcAlpha };
 

@@ -878,8 +878,9 @@ void texEnv(GlContext& c, GLenum target, GLenum pname, const float* v) {
     return;
   }
   if (target != GL_TEXTURE_ENV) return setError(c, GL_INVALID_ENUM);
+  // GL_ZERO / GL_ONE come from ATI_texture_env_combine3, which Mesa accepts on every driver.
   auto validSource = [](GLenum s) {
-    return s == GL_TEXTURE || s == GL_CONSTANT || s == GL_PRIMARY_COLOR || s == GL_PREVIOUS ||
+    return s == GL_TEXTURE || s == GL_CONSTANT || s == GL_PRIMARY_COLOR || s == GL_PREVIOUS || s == GL_ZERO || s == GL_ONE ||
            (s >= GL_TEXTURE0 && s < GL_TEXTURE0 + kMaxTextureUnits);
   };
   switch (pname) {
