@@ -51,7 +51,7 @@ inline GLenum enumFromFloat(float f) {
   return f >= 0.0f && f < 4294967296.0f ? GLenum(f) : GLenum(0xffffffffu);
 }
 
-inline constexpr int kMaxTextureUnits = 4;
+inline constexpr int kMaxTextureUnits = 8;  // Mesa's GL_MAX_TEXTURE_UNITS; the FF kernels take kFfMaxTextureUnits
 inline constexpr int kMaxLights = 8;
 inline constexpr int kMaxClipPlanes = 6;
 inline constexpr int kMaxModelviewStackDepth = 32;
@@ -85,6 +85,7 @@ enum AttribSlot : int {
   kAttribTexCoord0 = FfAttribute::kTexCoord0,  // kAttribTexCoord0 + unit, kMaxTextureUnits of them
   kAttribCount = kAttribTexCoord0 + kMaxTextureUnits,
 };
+static_assert(kMaxTextureUnits <= kFfMaxTextureUnits, "every GL texture unit needs a fixed-function unit");
 
 // ---------------------------------------------------------------------------------------------
 // Shared objects (shared between contexts created with a share list).
@@ -174,7 +175,8 @@ struct CurrentState {
   glint::Vec4 secondaryColor{0.0f, 0.0f, 0.0f, 1.0f};
   float index = 1.0f;
   glint::Vec3 normal{0.0f, 0.0f, 1.0f};
-  std::array<glint::Vec4, kMaxTextureUnits> texCoord{{{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
+  std::array<glint::Vec4, kMaxTextureUnits> texCoord{
+      {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
   float fogCoord = 0.0f;
   bool edgeFlag = true;
 };
