@@ -116,7 +116,7 @@ TEST_F(GlState, GetConvertsPerSection612) {
   EXPECT_EQ(d[2], double(kSize));
   EXPECT_EQ(integer(GL_DEPTH_BITS), 24);
   EXPECT_EQ(integer(GL_STENCIL_BITS), 8);
-  EXPECT_EQ(integer(GL_MAX_TEXTURE_UNITS), 4);
+  EXPECT_EQ(integer(GL_MAX_TEXTURE_UNITS), 8);  // as Mesa
 }
 
 TEST_F(GlState, MatrixStacksOverflowAndUnderflow) {
