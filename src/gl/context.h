@@ -143,6 +143,8 @@ struct FramebufferObject {
   GLenum drawBuffer = GL_COLOR_ATTACHMENT0_EXT;
   GLenum readBuffer = GL_COLOR_ATTACHMENT0_EXT;
   glint::Framebuffer framebuffer;  // rebuilt from the attachments when used
+  // Draw buffers 1.. of ARB_draw_buffers (drawBuffer is buffer 0); GL_NONE unless glDrawBuffers.
+  std::array<GLenum, kMaxColorAttachmentsExt - 1> moreDrawBuffers{};
 };
 
 // One display list: the recorded commands in order (each a closure replaying one GL command

@@ -404,12 +404,7 @@ glint::Framebuffer* readFramebuffer(GlContext& c) { return drawFramebuffer(c); }
 glint::Image* readColorImage(GlContext& c) {
   glint::Framebuffer* fb = readFramebuffer(c);
   if (!fb) return nullptr;
-  if (c.boundFramebuffer != 0) {
-    auto it = c.framebuffers.find(c.boundFramebuffer);
-    GLenum rb = it->second->readBuffer;
-    if (rb == GL_NONE) return nullptr;
-    return fb->color(int(rb - GL_COLOR_ATTACHMENT0_EXT));
-  }
+  if (c.boundFramebuffer != 0) return framebufferObjectReadImage(c, c.boundFramebuffer);
   if (c.s.readBuffer == GL_NONE) return nullptr;
   return fb->color(0);
 }

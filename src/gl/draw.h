@@ -30,6 +30,8 @@ void drawBatch(GlContext& c, GLenum mode, const VertexBatch& batch);
 // The glint framebuffer of framebuffer object `name`, rebuilt from its attachments (null when it
 // has no attachments or is incomplete). fbo.cpp.
 glint::Framebuffer* framebufferObjectTarget(GlContext& c, GLuint name);
+// The image of the framebuffer object's read buffer (null if GL_NONE or incomplete).
+glint::Image* framebufferObjectReadImage(GlContext& c, GLuint name);
 GLenum framebufferStatus(GlContext& c, GLuint name);
 
 // glClear's GL_ACCUM_BUFFER_BIT: the accumulation buffer (sized to `fb`) within the scissor box

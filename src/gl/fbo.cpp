@@ -60,6 +60,8 @@ GLenum framebufferStatus(GlContext& c, GLuint name) {
   if (sizeMismatch) return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT;
   if (fbo.drawBuffer != GL_NONE && fbo.color[fbo.drawBuffer - GL_COLOR_ATTACHMENT0_EXT].type == GL_NONE)
     return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT;
+  for (GLenum b : fbo.moreDrawBuffers)
+    if (b != GL_NONE && fbo.color[b - GL_COLOR_ATTACHMENT0_EXT].type == GL_NONE) return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT;
   if (fbo.readBuffer != GL_NONE && fbo.color[fbo.readBuffer - GL_COLOR_ATTACHMENT0_EXT].type == GL_NONE)
     return GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT;
   return GL_FRAMEBUFFER_COMPLETE_EXT;
@@ -70,12 +72,32 @@ glint::Framebuffer* framebufferObjectTarget(GlContext& c, GLuint name) {
   if (it == c.framebuffers.end() || framebufferStatus(c, name) != GL_FRAMEBUFFER_COMPLETE_EXT) return nullptr;
   FramebufferObject& fbo = *it->second;
   glint::Framebuffer& fb = fbo.framebuffer;
-  // The draw buffer is colour output 0 (fixed function writes one colour).
-  for (int i = 0; i < kMaxColorAttachmentsExt; ++i) fb.setColor(i, nullptr);
-  if (fbo.drawBuffer != GL_NONE) fb.setColor(0, attachmentImage(c, fbo.color[fbo.drawBuffer - GL_COLOR_ATTACHMENT0_EXT]));
-  fb.setDepth(attachmentImage(c, fbo.depth));
-  fb.setStencil(attachmentImage(c, fbo.stencil));
+  // Draw buffer i is glint colour target i. Fixed function writes one colour, which the pipeline
+  // writes to every target (ARB_draw_buffers: the single fragment colour goes to all of them).
+  std::array<glint::Image*, kMaxColorAttachmentsExt> colors{};
+  if (fbo.drawBuffer != GL_NONE) colors[0] = attachmentImage(c, fbo.color[fbo.drawBuffer - GL_COLOR_ATTACHMENT0_EXT]);
+  for (size_t i = 0; i < fbo.moreDrawBuffers.size(); ++i)
+    if (GLenum b = fbo.moreDrawBuffers[i]; b != GL_NONE) colors[i + 1] = attachmentImage(c, fbo.color[b - GL_COLOR_ATTACHMENT0_EXT]);
+  glint::Image* depth = attachmentImage(c, fbo.depth);
+  glint::Image* stencil = attachmentImage(c, fbo.stencil);
+  // Queued draws refer to this Framebuffer until the flush: execute them before re-pointing it.
+  bool changed = fb.depth() != depth || fb.stencil() != stencil;
+  for (int i = 0; i < kMaxColorAttachmentsExt; ++i) changed |= fb.color(i) != colors[size_t(i)];
+  if (!changed) return &fb;
+  flushRendering(c);
+  for (int i = 0; i < kMaxColorAttachmentsExt; ++i) fb.setColor(i, colors[size_t(i)]);
+  fb.setDepth(depth);
+  fb.setStencil(stencil);
   return &fb;
+}
+
+glint::Image* framebufferObjectReadImage(GlContext& c, GLuint name) {
+  // The read buffer names an attachment, not a draw buffer: the target's colour i is draw
+  // buffer i, so read the attachment itself.
+  if (!framebufferObjectTarget(c, name)) return nullptr;
+  const FramebufferObject& fbo = *c.framebuffers[name];
+  if (fbo.readBuffer == GL_NONE) return nullptr;
+  return attachmentImage(c, fbo.color[fbo.readBuffer - GL_COLOR_ATTACHMENT0_EXT]);
 }
 
 }  // namespace glint::gl

@@ -169,6 +169,11 @@ bool queryState(GlContext& c, GLenum pname, Values& r) {
     case GL_READ_BUFFER:
       r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->readBuffer : s.readBuffer);
       return true;
+    case GL_MAX_DRAW_BUFFERS_ARB: r.put(kMaxColorAttachmentsExt); return true;
+    case GL_DRAW_BUFFER0_ARB: r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->drawBuffer : s.colorBuffer.drawBuffer); return true;
+    case GL_DRAW_BUFFER1_ARB: case GL_DRAW_BUFFER2_ARB: case GL_DRAW_BUFFER3_ARB:
+      r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->moreDrawBuffers[pname - GL_DRAW_BUFFER1_ARB] : GLenum(GL_NONE));
+      return true;
     case GL_INDEX_WRITEMASK: r.put(s.colorBuffer.indexMask); return true;
     case GL_COLOR_WRITEMASK: for (bool b : s.colorBuffer.colorMask) r.put(b); return true;
     case GL_DEPTH_WRITEMASK: r.put(s.depth.writeMask); return true;
@@ -326,7 +331,7 @@ GLINT_GL_API const GLubyte* GLAPIENTRY glGetString(GLenum name) {
       case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.5 glint 0.1");
       case GL_EXTENSIONS:
         return reinterpret_cast<const GLubyte*>(
-            "GL_ARB_multitexture GL_ARB_texture_cube_map GL_ARB_vertex_buffer_object GL_ARB_depth_texture "
+            "GL_ARB_draw_buffers GL_ARB_multitexture GL_ARB_texture_cube_map GL_ARB_vertex_buffer_object GL_ARB_depth_texture "
             "GL_ARB_shadow GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar "
             "GL_ARB_texture_env_dot3 GL_ARB_point_parameters GL_ARB_transpose_matrix GL_ARB_window_pos "
             "GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_blend_color GL_EXT_blend_minmax "

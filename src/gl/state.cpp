@@ -619,10 +619,60 @@ GLINT_GL_API void GLAPIENTRY glDrawBuffer(GLenum mode) {
       if (c.error == before) setError(c, GL_INVALID_ENUM);
       return;
     }
-    if (c.boundFramebuffer != 0) c.framebuffers[c.boundFramebuffer]->drawBuffer = mode;
-    else c.s.colorBuffer.drawBuffer = mode;
+    if (c.boundFramebuffer != 0) {
+      FramebufferObject& fbo = *c.framebuffers[c.boundFramebuffer];
+      fbo.drawBuffer = mode;
+      fbo.moreDrawBuffers.fill(GL_NONE);  // glDrawBuffer sets buffer 0 only (ARB_draw_buffers)
+    } else {
+      c.s.colorBuffer.drawBuffer = mode;
+    }
   });
 }
+// ARB_draw_buffers (written against GL 1.5): draw buffer i receives fragment colour i; fixed
+// function has one colour, which goes to every draw buffer. A framebuffer object takes up to
+// kMaxColorAttachmentsExt colour attachments, each at most once; the window has one colour
+// buffer (GL_FRONT_LEFT, which GL_BACK_LEFT names too, as for glDrawBuffer). Errors as Mesa:
+// INVALID_VALUE for n out of range, INVALID_ENUM for a value that names no buffer, and
+// INVALID_OPERATION for a buffer the framebuffer does not have or one named twice.
+GLINT_GL_API void GLAPIENTRY glDrawBuffers(GLsizei n, const GLenum* bufs) {
+  std::array<GLenum, kMaxColorAttachmentsExt> list{};
+  const bool sizeOk = n >= 0 && n <= kMaxColorAttachmentsExt;
+  if (sizeOk && bufs)
+    for (GLsizei i = 0; i < n; ++i) list[size_t(i)] = bufs[i];
+  listable([=](GlContext& c) {
+    if (!beginStateChange(c)) return;
+    if (!sizeOk) return setError(c, GL_INVALID_VALUE);
+    const bool fboBound = c.boundFramebuffer != 0;
+    for (GLsizei i = 0; i < n; ++i) {
+      const GLenum b = list[size_t(i)];
+      if (b == GL_NONE) continue;
+      const bool attachment = b >= GL_COLOR_ATTACHMENT0_EXT && b < GL_COLOR_ATTACHMENT0_EXT + 16;
+      const bool windowBuffer = b == GL_FRONT_LEFT || b == GL_FRONT_RIGHT || b == GL_BACK_LEFT || b == GL_BACK_RIGHT ||
+                                (b >= GL_AUX0 && b <= GL_AUX3);
+      if (!attachment && !windowBuffer) return setError(c, GL_INVALID_ENUM);
+      const bool exists = fboBound ? attachment && b < GL_COLOR_ATTACHMENT0_EXT + kMaxColorAttachmentsExt
+                                   : b == GL_FRONT_LEFT || b == GL_BACK_LEFT;
+      if (!exists) return setError(c, GL_INVALID_OPERATION);
+      for (GLsizei j = 0; j < i; ++j) {
+        const GLenum o = list[size_t(j)];
+        const bool same = o == b || (!fboBound && o != GL_NONE);  // the window's two names, one buffer
+        if (same) return setError(c, GL_INVALID_OPERATION);
+      }
+    }
+    if (fboBound) {
+      FramebufferObject& fbo = *c.framebuffers[c.boundFramebuffer];
+      fbo.drawBuffer = n > 0 ? list[0] : GL_NONE;
+      for (size_t i = 0; i < fbo.moreDrawBuffers.size(); ++i)
+        fbo.moreDrawBuffers[i] = GLsizei(i + 1) < n ? list[i + 1] : GL_NONE;
+    } else {
+      GLenum buffer = GL_NONE;
+      for (GLsizei i = 0; i < n; ++i)
+        if (list[size_t(i)] != GL_NONE) buffer = list[size_t(i)];
+      c.s.colorBuffer.drawBuffer = buffer;
+    }
+  });
+}
+GLINT_GL_ALIAS(glDrawBuffersARB, glDrawBuffers);
 GLINT_GL_API void GLAPIENTRY glReadBuffer(GLenum mode) {
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;
