@@ -48,17 +48,6 @@ if(GLINT_TECHNIQUE_SOURCES)
   target_link_libraries(glint_techniques PUBLIC glint glint_io glint_render PRIVATE glint_warnings)
 endif()
 
-# The OpenGL 1.x / OSMesa drop-in: libOSMesa.so.8.
-file(GLOB GLINT_GL_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
-if(GLINT_GL_SOURCES)
-  add_library(glint_gl SHARED ${GLINT_GL_SOURCES})
-  set_target_properties(glint_gl PROPERTIES OUTPUT_NAME OSMesa VERSION 8.0.0 SOVERSION 8
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_include_directories(glint_gl PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-  target_compile_definitions(glint_gl PRIVATE GL_GLEXT_PROTOTYPES)
-  target_link_libraries(glint_gl PRIVATE glint glint_warnings -Wl,--no-undefined)
-endif()
-
 # GLSL shaders for the programmable pipeline: glslang front end, SPIRV-Tools optimizer, and
 # glint's own SPIR-V translator and 8-lane interpreter. Built when glslang is installed.
 find_package(SPIRV-Tools QUIET)
@@ -71,3 +60,20 @@ if(GLINT_GLSL_SOURCES AND glslang_FOUND AND TARGET SPIRV-Tools-opt)
   target_link_libraries(glint_glsl PUBLIC glint PRIVATE glslang::glslang glslang::SPIRV
     glslang::glslang-default-resource-limits SPIRV-Tools-opt glint_warnings)
 endif()
+
+# The OpenGL 1.x / OSMesa drop-in: libOSMesa.so.8.
+file(GLOB GLINT_GL_SOURCES CONFIGURE_DEPENDS gl/*.cpp)
+if(GLINT_GL_SOURCES)
+  add_library(glint_gl SHARED ${GLINT_GL_SOURCES})
+  set_target_properties(glint_gl PROPERTIES OUTPUT_NAME OSMesa VERSION 8.0.0 SOVERSION 8
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_include_directories(glint_gl PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(glint_gl PRIVATE GL_GLEXT_PROTOTYPES)
+  target_link_libraries(glint_gl PRIVATE glint glint_warnings -Wl,--no-undefined)
+  # GLSL shader objects (src/gl/shader_*.cpp) need the GLSL compiler; glslang's and SPIRV-Tools'
+  # symbols stay inside the library.
+  if(TARGET glint_glsl)
+    target_link_libraries(glint_gl PRIVATE glint_glsl -Wl,--exclude-libs,ALL)
+  endif()
+endif()
+

@@ -47,6 +47,36 @@ struct CompileResult {
 
 enum class Stage : uint8_t { Vertex, Fragment };
 
+// Parses and validates one stage alone (what glCompileShader does before linking); the log is
+// glslang's, with "ERROR: 0:<line>: ..." lines.
+struct StageCheck {
+  bool ok = false;
+  std::string log;
+};
+StageCheck checkStage(Stage stage, std::string_view source);
+
+enum class ValueKind : uint8_t { Float, Int, UInt, Bool, Sampler };
+
+// An active uniform as GL reports it (glGetActiveUniform): arrays once, by their name;
+// struct members as separate leaves ("light.color", "lights[1].color").
+struct ActiveUniform {
+  std::string name;
+  ValueKind kind = ValueKind::Float;
+  int columns = 1;    // matrices: columns; else 1
+  int rows = 1;       // components per column (vectors: the vector size)
+  int arraySize = 1;  // elements
+  TextureType samplerType = TextureType::k2D;  // samplers
+  bool shadow = false;
+};
+
+// An active vertex attribute (glGetActiveAttrib) and the location the program reads it from.
+struct ActiveAttribute {
+  std::string name;
+  ValueKind kind = ValueKind::Float;
+  int columns = 1, rows = 4;
+  int location = 0;
+};
+
 class Program {
  public:
   static CompileResult compile(std::string_view vertexSource, std::string_view fragmentSource,
@@ -72,6 +102,14 @@ class Program {
   bool setUniform(std::string_view name, Vec4 v) { return setUniform(name, std::span<const float>(&v.x, 4)); }
   bool setUniform(std::string_view name, const Mat4& m);
   bool hasUniform(std::string_view name) const;
+  // Reads `values.size()` scalars of a uniform (as setUniform names it), converted; false when absent.
+  bool getUniform(std::string_view name, std::span<float> values) const;
+  bool getUniform(std::string_view name, std::span<int32_t> values) const;
+  // Every active uniform of both stages (samplers included), each name once.
+  std::vector<ActiveUniform> activeUniforms() const;
+  std::vector<ActiveAttribute> activeAttributes() const;
+  // The texture unit a sampler uniform ("tex", "texs[1]") reads; -1 when no such sampler.
+  int samplerUnit(std::string_view name) const;
 
   // Textures: by unit (what sampler uniforms name), or straight to a sampler uniform by name.
   // A null texture unbinds; sampling an unbound unit returns (0, 0, 0, 1).

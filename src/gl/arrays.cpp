@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "gl/draw.h"
+#include "gl/shader_state.h"
 #include "gl/state.h"
 
 namespace glint::gl {
@@ -121,7 +122,7 @@ constexpr size_t kUnboundedClientBytes = size_t(1) << 62;
 // Draws elements [first, first+count) or the given indices from the current arrays.
 void drawArraysNow(GlContext& c, GLenum mode, uint32_t first, uint32_t count, GLenum indexType,
                    const void* indices) {
-  if (!c.client.arrays.vertex.enabled || count == 0) return;
+  if ((!c.client.arrays.vertex.enabled && !genericArrayZeroEnabled(c)) || count == 0) return;
   if (c.compilingList || c.feedback.renderMode != GL_RENDER) {
     std::vector<uint32_t> elements(count);
     for (uint32_t i = 0; i < count; ++i) elements[i] = indices ? readIndex(indexType, indices, i) : first + i;
@@ -139,6 +140,7 @@ void drawArraysNow(GlContext& c, GLenum mode, uint32_t first, uint32_t count, GL
     return;
   }
   if (!beginStateChange(c)) return;
+  const ProgramArrayDraw programArrays(c);  // generic attribute arrays apply to this draw
   std::array<glint::VertexAttribute, kAttribCount> attribs{};
   for (const ArrayRef& r : arrayRefs(c)) {
     glint::VertexAttribute& va = attribs[r.slot];

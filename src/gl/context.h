@@ -535,6 +535,8 @@ struct GlContext {
   // Free slots for the pixel / fixed-function code's private caches (lifetime = the context).
   std::shared_ptr<void> pixelsPrivate;
   std::shared_ptr<void> fixedFunctionPrivate;
+  // Shader and program objects, generic vertex attributes (shader_state.h).
+  std::shared_ptr<void> shaderPrivate;
 
   // Derived-state serial: bumped by every state-changing command (caches compare it).
   uint64_t stateSerial = 1;

@@ -5,6 +5,7 @@
 // every state change through submitPendingBatch. In GL_FEEDBACK / GL_SELECT render mode the
 // primitives go to feedback.h instead of the pipeline.
 #include "gl/draw.h"
+#include "gl/shader_state.h"
 
 #include <algorithm>
 #include <array>
@@ -606,6 +607,7 @@ bool prepareDraw(GlContext& c, const glint::Program** program, const glint::Rend
 void drawAttributes(GlContext& c, GLenum mode, std::span<const glint::VertexAttribute> attributes, uint32_t first,
                     uint32_t count, const glint::IndexInput* indices) {
   if (count == 0) return;
+  if (drawWithProgram(c, mode, attributes, first, count, indices)) return;  // glUseProgram's program
   const glint::Program* program;
   const glint::RenderState* state;
   glint::Framebuffer* target;

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "gl/draw.h"
+#include "gl/shader_state.h"
 #include "gl/state.h"
 
 namespace glint::gl {
@@ -278,7 +279,10 @@ void getValues(GLenum pname, T* out, Convert convert) {
     // Pending immediate-mode vertices do not change queryable state, but a draw may be needed
     // for a consistent current state after glEnd: nothing to do.
     Values r;
-    if (!queryState(c, pname, r)) return setError(c, GL_INVALID_ENUM);
+    if (!queryState(c, pname, r)) {
+      r.n = queryShaderState(c, pname, r.v);  // GL 2.x shader state and limits (shader_draw.cpp)
+      if (r.n == 0) return setError(c, GL_INVALID_ENUM);
+    }
     for (int i = 0; i < r.n; ++i) out[i] = convert(r.v[i], r.kind);
   });
 }
@@ -323,7 +327,8 @@ GLINT_GL_API const GLubyte* GLAPIENTRY glGetString(GLenum name) {
     switch (name) {
       case GL_VENDOR: return reinterpret_cast<const GLubyte*>("glint");
       case GL_RENDERER: return reinterpret_cast<const GLubyte*>("glint");
-      case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.5 glint 0.1");
+      case GL_VERSION: return reinterpret_cast<const GLubyte*>("2.1 glint 0.1");
+      case GL_SHADING_LANGUAGE_VERSION: return reinterpret_cast<const GLubyte*>("1.20");
       case GL_EXTENSIONS:
         return reinterpret_cast<const GLubyte*>(
             "GL_ARB_multitexture GL_ARB_texture_cube_map GL_ARB_vertex_buffer_object GL_ARB_depth_texture "
@@ -335,7 +340,8 @@ GLINT_GL_API const GLubyte* GLAPIENTRY glGetString(GLenum name) {
             "GL_EXT_multi_draw_arrays GL_EXT_draw_range_elements GL_EXT_stencil_wrap GL_EXT_stencil_two_side "
             "GL_EXT_texture_lod_bias GL_EXT_texture_edge_clamp GL_EXT_rescale_normal "
             "GL_EXT_separate_specular_color GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
-            "GL_SGIS_texture_lod");
+            "GL_SGIS_texture_lod GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader "
+            "GL_ARB_shading_language_100");
       default: return setError(c, GL_INVALID_ENUM), nullptr;
     }
   });

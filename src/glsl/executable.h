@@ -111,6 +111,7 @@ struct UniformVar {
   uint32_t size;     // scalars of one element
   uint32_t count;    // array elements (1 for non-arrays)
   ScalarKind kind;
+  uint32_t columns = 1;  // matrices: columns (size / columns scalars each)
 };
 
 struct SamplerVar {

@@ -1,10 +1,14 @@
 // glslang + SPIRV-Tools: GLSL source pair -> optimized SPIR-V per stage (see front_end.h).
 #include "glsl/front_end.h"
 
+#include "glint/glsl.h"
+
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <algorithm>
+#include <cctype>
 #include <memory>
 #include <mutex>
 #include <spirv-tools/libspirv.hpp>
@@ -27,7 +31,48 @@ std::mutex& glslangMutex() {
 
 // Plain GLSL parsing (no SPIR-V client) keeps the desktop rules of the shader's own #version,
 // including the compatibility profile's built-ins; GlslangToSpv still walks the validated tree.
-bool parseStage(glslang::TShader& shader, std::string_view source, const char* stageName, std::string& log) {
+// ftransform() (GLSL 1.20 section 8.5) has no SPIR-V form in glslang (GlslangToSpv crashes on
+// it): it is the fixed-function transform, gl_ModelViewProjectionMatrix * gl_Vertex. Replaced
+// token-wise outside comments; line numbers are unchanged.
+std::string rewriteFtransform(std::string_view source) {
+  std::string out;
+  out.reserve(source.size());
+  const std::string_view name = "ftransform";
+  size_t i = 0;
+  while (i < source.size()) {
+    if (source.compare(i, 2, "//") == 0) {
+      const size_t end = std::min(source.find('\n', i), source.size());
+      out.append(source.substr(i, end - i));
+      i = end;
+      continue;
+    }
+    if (source.compare(i, 2, "/*") == 0) {
+      const size_t end = std::min(source.find("*/", i + 2), source.size() - 2) + 2;
+      out.append(source.substr(i, end - i));
+      i = end;
+      continue;
+    }
+    const bool identStart = i == 0 || !(std::isalnum(static_cast<unsigned char>(source[i - 1])) || source[i - 1] == '_');
+    if (identStart && source.compare(i, name.size(), name) == 0) {
+      size_t j = i + name.size();
+      while (j < source.size() && (source[j] == ' ' || source[j] == '\t')) ++j;
+      if (j < source.size() && source[j] == '(') {
+        size_t k = j + 1;
+        while (k < source.size() && (source[k] == ' ' || source[k] == '\t')) ++k;
+        if (k < source.size() && source[k] == ')') {
+          out += "(gl_ModelViewProjectionMatrix * gl_Vertex)";
+          i = k + 1;
+          continue;
+        }
+      }
+    }
+    out += source[i++];
+  }
+  return out;
+}
+
+bool parseStage(glslang::TShader& shader, std::string_view original, const char* stageName, std::string& log) {
+  const std::string source = rewriteFtransform(original);
   const char* text = source.data();
   const int length = int(source.size());
   shader.setStringsWithLengths(&text, &length, 1);
@@ -95,6 +140,21 @@ FrontEndResult compileToSpirv(std::string_view vertexSource, std::string_view fr
     if (!optimize(*out, result.log)) return result;
   }
   result.ok = true;
+  return result;
+}
+
+StageCheck checkStage(Stage stage, std::string_view source) {
+  initializeGlslang();
+  std::lock_guard lock(glslangMutex());
+  glslang::TShader shader(stage == Stage::Vertex ? EShLangVertex : EShLangFragment);
+  StageCheck result;
+  const std::string rewritten = rewriteFtransform(source);
+  const char* text = rewritten.data();
+  const int length = int(rewritten.size());
+  shader.setStringsWithLengths(&text, &length, 1);
+  shader.setEnvInput(glslang::EShSourceGlsl, shader.getStage(), glslang::EShClientNone, 0);
+  result.ok = shader.parse(GetDefaultResources(), 110, ENoProfile, false, false, EShMsgDefault);
+  result.log = shader.getInfoLog();
   return result;
 }
 

@@ -249,12 +249,19 @@ std::string Program::Impl::link(const CompileOptions& options) {
   int slot = 0;
   for (const InterfaceVar& in : fs.exe.inputs) {
     if (in.builtin != Builtin::None) continue;
+    // Compatibility varyings (GLSL 1.20 section 7.6): the fragment stage's gl_Color and
+    // gl_SecondaryColor read the vertex stage's front colours (glint has no two-sided colour
+    // selection for programs); gl_TexCoord[] may be sized differently in the two stages.
+    const bool compatibility = in.name.rfind("gl_", 0) == 0;
+    const std::string source = in.name == "gl_Color" ? "gl_FrontColor" : in.name == "gl_SecondaryColor" ? "gl_FrontSecondaryColor" : in.name;
     const InterfaceVar* out = nullptr;
     for (const InterfaceVar& o : vs.exe.outputs)
-      if (o.builtin == Builtin::None && o.name == in.name) out = &o;
+      if (o.builtin == Builtin::None && o.name == source) out = &o;
+    // An unwritten built-in varying is undefined (its registers stay 0).
+    if (!out && compatibility) continue;
     if (!out) return "link: fragment shader input '" + in.name + "' is not written by the vertex shader";
-    if (out->kinds.size() != in.kinds.size()) return "link: varying '" + in.name + "' has different types in the two stages";
-    for (size_t k = 0; k < in.kinds.size(); ++k) {
+    if (out->kinds.size() != in.kinds.size() && !compatibility) return "link: varying '" + in.name + "' has different types in the two stages";
+    for (size_t k = 0; k < std::min(in.kinds.size(), out->kinds.size()); ++k) {
       if (slot >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
       const bool integer = in.kinds[k] != ScalarKind::Float;
       program.interpolation[slot] = integer ? Interpolation::Flat : in.interpolation;
@@ -463,6 +470,140 @@ std::string Program::disassembly(Stage stage) const {
 
 size_t Program::instructionCount(Stage stage) const {
   return stage == Stage::Vertex ? impl_->vs.exe.code.size() : impl_->fs.exe.code.size();
+}
+
+}  // namespace glint::glsl
+
+namespace glint::glsl {
+namespace {
+
+ValueKind valueKind(ScalarKind k) {
+  switch (k) {
+    case ScalarKind::Float: return ValueKind::Float;
+    case ScalarKind::Int: return ValueKind::Int;
+    case ScalarKind::UInt: return ValueKind::UInt;
+    case ScalarKind::Bool: return ValueKind::Bool;
+  }
+  return ValueKind::Float;
+}
+
+// The scalars of uniform `name` (element index applied) in stage `x`, or null.
+const uint32_t* uniformBits(const Executable& x, std::string_view name, size_t count, ScalarKind* kind) {
+  auto [base, index] = splitIndex(name);
+  for (const UniformVar& u : x.uniforms) {
+    int element = -1;
+    if (u.name == name) element = 0;
+    else if (index >= 0 && u.name == base && u.count > 1) element = index;
+    if (element < 0 || uint32_t(element) >= u.count) continue;
+    if (count > size_t(u.count - uint32_t(element)) * u.size) return nullptr;
+    *kind = u.kind;
+    return &x.uniformValues[u.offset + uint32_t(element) * u.size];
+  }
+  return nullptr;
+}
+
+template <class T>
+bool readUniform(const Program::Impl& impl, const Executable* const (&stages)[2], std::string_view name, std::span<T> values) {
+  (void)impl;
+  for (const Executable* x : stages) {
+    ScalarKind kind;
+    const uint32_t* bits = uniformBits(*x, name, values.size(), &kind);
+    if (!bits) continue;
+    for (size_t k = 0; k < values.size(); ++k) {
+      const uint32_t b = bits[k];
+      double v = 0.0;
+      switch (kind) {
+        case ScalarKind::Float: v = std::bit_cast<float>(b); break;
+        case ScalarKind::Int: v = int32_t(b); break;
+        case ScalarKind::UInt: v = b; break;
+        case ScalarKind::Bool: v = b != 0 ? 1.0 : 0.0; break;
+      }
+      values[k] = T(v);
+    }
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool Program::getUniform(std::string_view name, std::span<float> values) const {
+  const Executable* const stages[2] = {&impl_->vs.exe, &impl_->fs.exe};
+  return readUniform(*impl_, stages, name, values);
+}
+
+bool Program::getUniform(std::string_view name, std::span<int32_t> values) const {
+  const Executable* const stages[2] = {&impl_->vs.exe, &impl_->fs.exe};
+  for (const Executable* x : stages) {
+    const std::vector<size_t> slots = samplerSlots(*x, name);
+    if (!slots.empty()) {
+      for (size_t k = 0; k < values.size() && slots.front() + k < x->samplers.size(); ++k) values[k] = x->samplers[slots.front() + k].unit;
+      return true;
+    }
+  }
+  return readUniform(*impl_, stages, name, values);
+}
+
+std::vector<ActiveUniform> Program::activeUniforms() const {
+  std::vector<ActiveUniform> list;
+  auto known = [&](const std::string& name) {
+    for (const ActiveUniform& a : list)
+      if (a.name == name) return true;
+    return false;
+  };
+  for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe}) {
+    for (const UniformVar& u : x->uniforms) {
+      if (known(u.name)) continue;
+      ActiveUniform a;
+      a.name = u.name;
+      a.kind = valueKind(u.kind);
+      a.columns = int(u.columns);
+      a.rows = int(u.size / u.columns);
+      a.arraySize = int(u.count);
+      list.push_back(a);
+    }
+    // Sampler arrays are one slot per element: report "texs" once with its size.
+    for (const SamplerVar& s : x->samplers) {
+      auto [base, index] = splitIndex(s.name);
+      const std::string name(base);
+      bool merged = false;
+      for (ActiveUniform& a : list)
+        if (a.kind == ValueKind::Sampler && a.name == name && index > 0) {
+          a.arraySize = std::max(a.arraySize, index + 1);
+          merged = true;
+        }
+      if (merged || known(name)) continue;
+      ActiveUniform a;
+      a.name = name;
+      a.kind = ValueKind::Sampler;
+      a.samplerType = s.dim;
+      a.shadow = s.shadow;
+      a.arraySize = index + 1;
+      list.push_back(a);
+    }
+  }
+  return list;
+}
+
+std::vector<ActiveAttribute> Program::activeAttributes() const {
+  std::vector<ActiveAttribute> list;
+  for (const InterfaceVar& v : impl_->vs.exe.inputs) {
+    if (v.builtin != Builtin::None) continue;
+    ActiveAttribute a;
+    a.name = v.name;
+    a.kind = v.kinds.empty() ? ValueKind::Float : valueKind(v.kinds[0]);
+    a.columns = v.columns;
+    a.rows = std::max(1, int(v.kinds.size()) / std::max(1, v.columns));
+    a.location = attributeLocation(v.name);
+    list.push_back(a);
+  }
+  return list;
+}
+
+int Program::samplerUnit(std::string_view name) const {
+  for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe})
+    for (size_t slot : samplerSlots(*x, name)) return x->samplers[slot].unit;
+  return -1;
 }
 
 }  // namespace glint::glsl

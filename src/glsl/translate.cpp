@@ -388,6 +388,8 @@ class Translator {
     std::vector<ScalarKind> kinds;
     kindsOf(t, kinds);
     u.kind = kinds.empty() ? ScalarKind::Float : kinds[0];
+    const Type& leaf = ty.op == spv::OpTypeArray ? type(ty.elem) : ty;
+    if (leaf.op == spv::OpTypeMatrix) u.columns = leaf.count;
     x_.uniforms.push_back(u);
   }
 

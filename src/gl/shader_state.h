@@ -1,0 +1,144 @@
+// OpenGL 2.1 shader and program objects in the drop-in: the state behind glCreateShader ...
+// glUseProgram, glUniform*, glVertexAttrib* (GL 2.1 sections 2.7, 2.15, 2.20), kept in
+// GlContext::shaderPrivate. Shared by shader_objects.cpp (objects, compile, link, queries),
+// shader_uniforms.cpp (glUniform*, built-in uniforms), shader_attribs.cpp (generic attributes)
+// and shader_draw.cpp (drawing with a program). draw.cpp and arrays.cpp call the two hooks at
+// the end of this file.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "gl/context.h"
+#include "glint/glsl.h"
+
+namespace glint::gl {
+
+inline constexpr int kMaxVertexAttribs = 16;          // GL_MAX_VERTEX_ATTRIBS
+inline constexpr int kMaxTextureImageUnits = kMaxTextureUnits;  // GL_MAX_TEXTURE_IMAGE_UNITS
+inline constexpr int kMaxTextureCoords = 8;           // GL_MAX_TEXTURE_COORDS (gl_TexCoord[], gl_TextureMatrix[])
+inline constexpr int kMaxDrawBuffers = 1;             // GL_MAX_DRAW_BUFFERS
+
+struct ShaderObject {
+  GLuint name = 0;
+  GLenum type = GL_VERTEX_SHADER;
+  std::string source;
+  bool compiled = false;
+  bool deletePending = false;
+  int attachCount = 0;
+  std::string log;
+};
+
+// Where a program attribute (at a glint attribute location) takes its values from.
+struct AttributeSource {
+  int location = 0;    // glint attribute location the program reads
+  int ffSlot = -1;     // a conventional attribute (AttribSlot) for gl_Vertex, gl_Normal, ...
+  int generic = -1;    // else a generic attribute index
+  Vec4 constant{0.0f, 0.0f, 0.0f, 1.0f};  // neither (gl_MultiTexCoord4..7): this value
+};
+
+// One uniform location: an element of an active uniform.
+struct UniformLocation {
+  std::string name;  // as glsl::Program::setUniform names it ("v", "arr[2]", "s.f")
+  glsl::ActiveUniform info;
+  int element = 0;
+};
+
+struct ProgramObject {
+  GLuint name = 0;
+  std::vector<GLuint> attached;
+  std::vector<std::pair<std::string, int>> boundAttributes;  // glBindAttribLocation
+  bool linked = false, validated = false, deletePending = false;
+  std::string log;
+  std::shared_ptr<glsl::Program> program;  // the last successful link
+  std::vector<glsl::ActiveUniform> uniforms;  // glGetActiveUniform order
+  std::vector<glsl::ActiveAttribute> attributes;  // glGetActiveAttrib order (generic index in location)
+  std::vector<UniformLocation> locations;
+  std::vector<AttributeSource> sources;
+  // Built-in state uniforms the program reads (gl_ModelViewMatrix, gl_LightSource[1].diffuse, ...)
+  // with the values last written into the program.
+  struct BuiltinUniform {
+    std::string name;
+    std::function<void(const GlContext&, float*)> compute;  // writes `floats` values
+    int floats = 0;
+    std::vector<float> value;
+  };
+  std::vector<BuiltinUniform> builtins;
+  bool writesPointSize = false;
+  bool inFlight = false;  // drawn since the device last flushed: flush before changing it
+};
+
+struct GenericArray {
+  bool enabled = false;
+  int size = 4;
+  GLenum type = GL_FLOAT;
+  bool normalized = false;
+  int stride = 0;
+  const void* pointer = nullptr;
+  std::shared_ptr<BufferObject> buffer;
+};
+
+struct ShaderState {
+  // Shaders and programs share one name space (GL 2.1 section 2.15.1).
+  std::unordered_map<GLuint, std::shared_ptr<ShaderObject>> shaders;
+  std::unordered_map<GLuint, std::shared_ptr<ProgramObject>> programs;
+  GLuint nextName = 1;
+  std::shared_ptr<ProgramObject> current;  // glUseProgram (kept while current even if deleted)
+  std::array<Vec4, kMaxVertexAttribs> genericCurrent{};  // glVertexAttrib
+  std::array<GenericArray, kMaxVertexAttribs> generic{};
+  bool arrayDraw = false;  // inside a vertex-array draw (arrays.cpp): generic arrays apply
+  // Render state of the last program draw, valid while the frame token lives.
+  uint64_t renderStateSerial = 0;
+  const RenderState* renderState = nullptr;
+  std::weak_ptr<void> frameToken;
+  ShaderState() {
+    for (Vec4& v : genericCurrent) v = Vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  }
+};
+
+// The context's shader state (created on first use).
+ShaderState& shaderState(GlContext& c);
+// Null when no shader entry point was ever called.
+inline ShaderState* shaderStateIfAny(const GlContext& c) { return static_cast<ShaderState*>(c.shaderPrivate.get()); }
+
+// Before a change to `p`'s uniforms or executable: waits for queued draws that read it.
+void settleProgram(GlContext& c, ProgramObject& p);
+
+// Writes the built-in uniforms (shading language 1.20 section 7.5) of `p` from the current GL
+// state. shader_uniforms.cpp; called per draw.
+void updateBuiltinUniforms(GlContext& c, ProgramObject& p);
+// The built-in state uniform `name` ("gl_ModelViewMatrix", "gl_LightSource[1].diffuse",
+// "gl_TextureMatrix[2]"): how to compute it; false for a name this drop-in does not feed.
+bool builtinUniform(const std::string& name, ProgramObject::BuiltinUniform* out);
+
+// get.cpp's glGet* fallback: the values of a GL 2.x shader pname (GL_CURRENT_PROGRAM, the
+// GL_MAX_* shader limits) into `values`; returns how many (0: not one of these).
+int queryShaderState(GlContext& c, GLenum pname, double* values);
+
+// ---- hooks for the drawing code -------------------------------------------------------------
+
+// draw.cpp's drawAttributes: when a program is in use, draws with it (the streams come in
+// AttribSlot order; generic attributes are added here) and returns true.
+bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute> attributes, uint32_t first,
+                     uint32_t count, const IndexInput* indices);
+// arrays.cpp: whether generic attribute array 0 provides positions (with a program in use) when
+// the conventional vertex array is off; ProgramArrayDraw marks a vertex-array draw, to which the
+// generic arrays apply.
+bool genericArrayZeroEnabled(const GlContext& c);
+class ProgramArrayDraw {
+ public:
+  explicit ProgramArrayDraw(GlContext& c);
+  ~ProgramArrayDraw();
+  ProgramArrayDraw(const ProgramArrayDraw&) = delete;
+  ProgramArrayDraw& operator=(const ProgramArrayDraw&) = delete;
+
+ private:
+  ShaderState* s_;
+};
+
+}  // namespace glint::gl
