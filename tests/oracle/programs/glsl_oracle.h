@@ -9,7 +9,7 @@
 
 #include "oracle.h"
 
-static GLuint glslCompile(GLenum type, const char *source, GLint *ok)
+static inline GLuint glslCompile(GLenum type, const char *source, GLint *ok)
 {
     GLuint s = glCreateShader(type);
     glShaderSource(s, 1, &source, NULL);
@@ -25,7 +25,7 @@ static GLuint glslCompile(GLenum type, const char *source, GLint *ok)
 
 /* Compiles and links; `bind` (may be NULL) runs between attaching and linking (for
  * glBindAttribLocation). Prints the status line; returns the program (in use when linked). */
-static GLuint glslProgram(const char *label, const char *vs, const char *fs, void (*bind)(GLuint))
+static inline GLuint glslProgram(const char *label, const char *vs, const char *fs, void (*bind)(GLuint))
 {
     GLint vsOk = 1, fsOk = 1, linked = 0;
     GLuint p = glCreateProgram();
