@@ -23,7 +23,7 @@ find_library(GLINT_SYSTEM_OSMESA NAMES OSMesa REQUIRED)
 find_path(GLINT_OSMESA_INCLUDE GL/osmesa.h REQUIRED)
 
 add_executable(glint_scenes main.cpp scene_util.cpp scene_triangles.cpp scene_fill.cpp scene_depth.cpp
-  scene_particles.cpp scene_texmin.cpp scene_reflection.cpp scene_drawcalls.cpp scene_gears.cpp)
+  scene_particles.cpp scene_texmin.cpp scene_reflection.cpp scene_drawcalls.cpp scene_gears.cpp scene_glsl.cpp)
 target_include_directories(glint_scenes PRIVATE ${GLINT_OSMESA_INCLUDE})
 target_link_libraries(glint_scenes PRIVATE ${GLINT_SYSTEM_OSMESA} PNG::PNG ${CMAKE_DL_LIBS} glint_warnings)
 

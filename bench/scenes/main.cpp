@@ -55,6 +55,14 @@ const std::vector<SceneEntry>& sceneTable() {
        [] { return bench::makeDrawcallsScene(true); }},
       {"gears", "the classic three gears, flat-shaded and lit, display lists",
        [] { return bench::makeGearsScene(); }},
+      {"glsl-phong", "GLSL: 2 full-screen passes of per-pixel Phong, 2 lights, shader-made normals",
+       [] { return bench::makeGlslPhongScene(); }},
+      {"glsl-noise", "GLSL: 1 full-screen pass of 4-octave 3D value noise (marble)",
+       [] { return bench::makeGlslNoiseScene(); }},
+      {"glsl-texture", "GLSL: 2 full-screen passes of 8 trilinear lookups per pixel, 2 textures",
+       [] { return bench::makeGlslTextureScene(); }},
+      {"glsl-vertex", "GLSL: 512x512 grid (524288 triangles) displaced and lit in the vertex shader",
+       [] { return bench::makeGlslVertexScene(); }},
   };
   return table;
 }

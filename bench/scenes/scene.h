@@ -40,5 +40,10 @@ std::unique_ptr<Scene> makeTexminScene(GLenum minFilter);
 std::unique_ptr<Scene> makeReflectionScene();
 std::unique_ptr<Scene> makeDrawcallsScene(bool useDisplayLists);
 std::unique_ptr<Scene> makeGearsScene();
+// GLSL programs through the GL 2.0 shader entry points (scene_glsl.cpp).
+std::unique_ptr<Scene> makeGlslPhongScene();
+std::unique_ptr<Scene> makeGlslNoiseScene();
+std::unique_ptr<Scene> makeGlslTextureScene();
+std::unique_ptr<Scene> makeGlslVertexScene();
 
 }  // namespace bench
