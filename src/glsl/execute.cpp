@@ -21,6 +21,29 @@ using simd::Float;
 using simd::Int;
 using simd::Mask;
 
+// sin / cos on all lanes at once: x = j pi/2 + r with r in [-pi/4, pi/4] (Cody-Waite: pi/2 in
+// three parts whose products with j < 2^16 are exact or nearly so), then Cephes' sinf / cosf
+// minimax polynomials on r, chosen and signed by the quadrant j mod 4. Absolute error below
+// 1e-7 for |x| <= 8192, growing to about 4e-7 at 65536 (the reduction's third part); lanes
+// beyond that (or NaN / inf) take the scalar library's value.
+Float sinOrCos(Float x, bool cosine) {
+  const Float j = simd::floor(x * 0.636619772f + 0.5f);
+  const Float r = ((x - j * 1.5703125f) - j * 4.837512969970703125e-4f) - j * 7.54978995489188216e-8f;
+  const Float r2 = r * r;
+  const Float sinR = r + r * r2 * (Float(-1.6666654611e-1f) + r2 * (Float(8.3321608736e-3f) + r2 * -1.9515295891e-4f));
+  const Float cosR = Float(1.0f) - r2 * 0.5f +
+                     r2 * r2 * (Float(4.166664568298827e-2f) + r2 * (Float(-1.388731625493765e-3f) + r2 * 2.443315711809948e-5f));
+  const Int quadrant = simd::toInt(j) + Int(cosine ? 1 : 0);
+  const Mask useCos = simd::equal(quadrant & Int(1), Int(1));
+  const Mask negate = simd::equal(quadrant & Int(2), Int(2));
+  Float v = simd::select(useCos, cosR, sinR);
+  v = simd::select(negate, -v, v);
+  const Mask inRange = simd::lessEqual(simd::abs(x), Float(65536.0f));
+  if (simd::all(inRange)) return v;
+  const Float library = cosine ? simd::map(x, [](float s) { return std::cos(s); }) : simd::map(x, [](float s) { return std::sin(s); });
+  return simd::select(inRange, v, library);
+}
+
 inline Int asInt(Float f) { return simd::bitcastToInt(f); }
 inline Float asFloat(Int i) { return simd::bitcastToFloat(i); }
 inline Float asFloat(Mask m) { return simd::bitcastToFloat(m.bits); }
@@ -207,8 +230,8 @@ void runBlock(const Executable& x, const Block& block, Float* r, const SlotBindi
       case Op::Log: v = simd::log2(r[in.a]) * Float(0.69314718f); break;
       case Op::Log2: v = simd::log2(r[in.a]); break;
       case Op::Pow: v = simd::pow(r[in.a], r[in.b]); break;
-      case Op::Sin: v = simd::sin(r[in.a]); break;
-      case Op::Cos: v = simd::cos(r[in.a]); break;
+      case Op::Sin: v = sinOrCos(r[in.a], false); break;
+      case Op::Cos: v = sinOrCos(r[in.a], true); break;
       case Op::Tan: v = simd::map(r[in.a], [](float s) { return std::tan(s); }); break;
       case Op::Asin: v = simd::map(r[in.a], [](float s) { return std::asin(s); }); break;
       case Op::Acos: v = simd::map(r[in.a], [](float s) { return std::acos(s); }); break;
