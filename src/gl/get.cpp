@@ -327,8 +327,8 @@ GLINT_GL_API const GLubyte* GLAPIENTRY glGetString(GLenum name) {
     switch (name) {
       case GL_VENDOR: return reinterpret_cast<const GLubyte*>("glint");
       case GL_RENDERER: return reinterpret_cast<const GLubyte*>("glint");
-      case GL_VERSION: return reinterpret_cast<const GLubyte*>("2.1 glint 0.1");
-      case GL_SHADING_LANGUAGE_VERSION: return reinterpret_cast<const GLubyte*>("1.20");
+      case GL_VERSION: return reinterpret_cast<const GLubyte*>(contextVersionString(c));
+      case GL_SHADING_LANGUAGE_VERSION: return reinterpret_cast<const GLubyte*>(shadingLanguageVersionString(c));
       case GL_EXTENSIONS:
         return reinterpret_cast<const GLubyte*>(
             "GL_ARB_multitexture GL_ARB_texture_cube_map GL_ARB_vertex_buffer_object GL_ARB_depth_texture "

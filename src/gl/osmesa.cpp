@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "gl/context.h"
+#include "gl/shader_state.h"
 
 struct osmesa_context {
   glint::gl::GlContext gl;
@@ -169,9 +170,14 @@ GLINT_GL_API OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attr
       default: return nullptr;
     }
   }
-  // glint implements the compatibility profile of GL 1.5 only.
-  if (profile != OSMESA_COMPAT_PROFILE || major > 1 || (major == 1 && minor > 5)) return nullptr;
-  return createContext(format, depth, stencil, accum, sharelist);
+  // Compatibility contexts up to GL 2.1; core profiles 3.1-4.5 get the GL 2.1 shader entry
+  // points plus vertex array objects (shader_*.cpp, docs/GLSL.md says what is missing).
+  const int version = major * 10 + minor;
+  if (profile == OSMESA_COMPAT_PROFILE ? version > 21 : (profile != OSMESA_CORE_PROFILE || version < 31 || version > 45))
+    return nullptr;
+  OSMesaContext ctx = createContext(format, depth, stencil, accum, sharelist);
+  if (ctx && profile == OSMESA_CORE_PROFILE) markCoreProfile(ctx->gl, major, minor);
+  return ctx;
 }
 
 GLINT_GL_API void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {

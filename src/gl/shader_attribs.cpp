@@ -59,7 +59,11 @@ void getVertexAttrib(GlContext& c, GLuint index, GLenum pname, T* params) {
 
 bool genericArrayZeroEnabled(const GlContext& c) {
   const ShaderState* s = shaderStateIfAny(c);
-  return s && s->current && s->generic[0].enabled;
+  if (!s || !s->current) return false;
+  if (s->coreMajor == 0) return s->generic[0].enabled;
+  for (const GenericArray& a : s->generic)
+    if (a.enabled) return true;
+  return false;
 }
 
 ProgramArrayDraw::ProgramArrayDraw(GlContext& c) : s_(shaderStateIfAny(c)) {

@@ -174,7 +174,7 @@ int queryShaderState(GlContext& c, GLenum pname, double* v) {
     case GL_MAX_VERTEX_UNIFORM_COMPONENTS: case GL_MAX_FRAGMENT_UNIFORM_COMPONENTS: v[0] = 4096; return 1;
     case GL_MAX_DRAW_BUFFERS: v[0] = kMaxDrawBuffers; return 1;
     case GL_DRAW_BUFFER0: v[0] = c.s.colorBuffer.drawBuffer; return 1;
-    default: return 0;
+    default: return queryVertexArrayState(c, pname, v);
   }
 }
 

@@ -156,6 +156,7 @@ void linkProgram(GlContext& c, ProgramObject& p) {
   }
   glsl::CompileOptions options;
   for (const auto& [name, index] : p.boundAttributes) options.attributeLocations.push_back({name, index});
+  options.fragDataLocations = p.boundFragData;
   glsl::CompileResult r = glsl::Program::compile(vs ? vs->source : kDefaultVertexShader, fs ? fs->source : kDefaultFragmentShader, options);
   if (!r.ok()) {
     p.log = r.log.empty() ? std::string("error: link failed\n") : r.log;

@@ -53,6 +53,7 @@ struct ProgramObject {
   GLuint name = 0;
   std::vector<GLuint> attached;
   std::vector<std::pair<std::string, int>> boundAttributes;  // glBindAttribLocation
+  std::vector<std::pair<std::string, int>> boundFragData;    // glBindFragDataLocation
   bool linked = false, validated = false, deletePending = false;
   std::string log;
   std::shared_ptr<glsl::Program> program;  // the last successful link
@@ -83,7 +84,19 @@ struct GenericArray {
   std::shared_ptr<BufferObject> buffer;
 };
 
+// A vertex array object (GL 3.0 section 2.10): the generic arrays and the element buffer.
+struct VertexArrayObject {
+  std::array<GenericArray, kMaxVertexAttribs> generic{};
+  std::shared_ptr<BufferObject> elementArrayBuffer;
+};
+
 struct ShaderState {
+  // OSMesaCreateContextAttribs with OSMESA_CORE_PROFILE: the version asked for (0: compatibility).
+  int coreMajor = 0, coreMinor = 0;
+  std::string versionString;
+  std::unordered_map<GLuint, VertexArrayObject> vertexArrays;  // name 0 holds the default's state while another is bound
+  GLuint boundVertexArray = 0;
+  GLuint nextVertexArray = 1;
   // Shaders and programs share one name space (GL 2.1 section 2.15.1).
   std::unordered_map<GLuint, std::shared_ptr<ShaderObject>> shaders;
   std::unordered_map<GLuint, std::shared_ptr<ProgramObject>> programs;
@@ -116,9 +129,16 @@ void updateBuiltinUniforms(GlContext& c, ProgramObject& p);
 // "gl_TextureMatrix[2]"): how to compute it; false for a name this drop-in does not feed.
 bool builtinUniform(const std::string& name, ProgramObject::BuiltinUniform* out);
 
+// osmesa.cpp: the context was created as a core profile of GL major.minor.
+void markCoreProfile(GlContext& c, int major, int minor);
+// get.cpp's glGetString(GL_VERSION) / (GL_SHADING_LANGUAGE_VERSION).
+const char* contextVersionString(GlContext& c);
+const char* shadingLanguageVersionString(GlContext& c);
+
 // get.cpp's glGet* fallback: the values of a GL 2.x shader pname (GL_CURRENT_PROGRAM, the
 // GL_MAX_* shader limits) into `values`; returns how many (0: not one of these).
 int queryShaderState(GlContext& c, GLenum pname, double* values);
+int queryVertexArrayState(GlContext& c, GLenum pname, double* values);  // shader_vertex_arrays.cpp
 
 // ---- hooks for the drawing code -------------------------------------------------------------
 
@@ -126,8 +146,8 @@ int queryShaderState(GlContext& c, GLenum pname, double* values);
 // AttribSlot order; generic attributes are added here) and returns true.
 bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute> attributes, uint32_t first,
                      uint32_t count, const IndexInput* indices);
-// arrays.cpp: whether generic attribute array 0 provides positions (with a program in use) when
-// the conventional vertex array is off; ProgramArrayDraw marks a vertex-array draw, to which the
+// arrays.cpp: whether generic arrays provide the vertices (with a program in use) when the
+// conventional vertex array is off: generic array 0 (GL 2.1 section 2.8), any in a core profile; ProgramArrayDraw marks a vertex-array draw, to which the
 // generic arrays apply.
 bool genericArrayZeroEnabled(const GlContext& c);
 class ProgramArrayDraw {
