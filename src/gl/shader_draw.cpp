@@ -116,8 +116,9 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
       s->frameToken = token;
     }
     RenderState rs = buildRenderState(c);
-    // A program's gl_PointSize decides the size when it writes one (VERTEX_PROGRAM_POINT_SIZE).
-    rs.raster.programPointSize = false;
+    // GL 2.1 section 2.15.4: gl_PointSize decides point sizes when VERTEX_PROGRAM_POINT_SIZE is
+    // on (a program that does not write it gives size 1), glPointSize otherwise.
+    rs.raster.programPointSize = s->vertexProgramPointSize;
     c.frame.renderStates.push_back(rs);
     s->renderState = &c.frame.renderStates.back();
     s->renderStateSerial = c.stateSerial;
@@ -156,6 +157,12 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   p.inFlight = true;
   c.device->draw(call);
   return true;
+}
+
+bool* shaderCapabilityFlag(GlContext& c, GLenum cap) {
+  if (cap == GL_VERTEX_PROGRAM_POINT_SIZE) return &shaderState(c).vertexProgramPointSize;
+  if (cap == GL_VERTEX_PROGRAM_TWO_SIDE) return &shaderState(c).vertexProgramTwoSide;
+  return nullptr;
 }
 
 int queryShaderState(GlContext& c, GLenum pname, double* v) {

@@ -104,6 +104,8 @@ struct ShaderState {
   std::shared_ptr<ProgramObject> current;  // glUseProgram (kept while current even if deleted)
   std::array<Vec4, kMaxVertexAttribs> genericCurrent{};  // glVertexAttrib
   std::array<GenericArray, kMaxVertexAttribs> generic{};
+  bool vertexProgramPointSize = false;  // GL_VERTEX_PROGRAM_POINT_SIZE
+  bool vertexProgramTwoSide = false;    // GL_VERTEX_PROGRAM_TWO_SIDE (stored; no back colours yet)
   bool arrayDraw = false;  // inside a vertex-array draw (arrays.cpp): generic arrays apply
   // Render state of the last program draw, valid while the frame token lives.
   uint64_t renderStateSerial = 0;
@@ -134,6 +136,10 @@ void markCoreProfile(GlContext& c, int major, int minor);
 // get.cpp's glGetString(GL_VERSION) / (GL_SHADING_LANGUAGE_VERSION).
 const char* contextVersionString(GlContext& c);
 const char* shadingLanguageVersionString(GlContext& c);
+
+// state.cpp's glEnable / glDisable / glIsEnabled fallback: the flag of a GL 2.0 program enable,
+// null for other caps.
+bool* shaderCapabilityFlag(GlContext& c, GLenum cap);
 
 // get.cpp's glGet* fallback: the values of a GL 2.x shader pname (GL_CURRENT_PROGRAM, the
 // GL_MAX_* shader limits) into `values`; returns how many (0: not one of these).

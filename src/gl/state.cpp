@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "gl/draw.h"
+#include "gl/shader_state.h"
 #include "gl/state.h"
 
 namespace glint::gl {
@@ -57,7 +58,7 @@ bool* capabilityFlag(GlContext& c, GLenum cap) {
   }
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) return &s.transform.clipPlaneEnabled[cap - GL_CLIP_PLANE0];
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &s.lighting.lights[cap - GL_LIGHT0].enabled;
-  return nullptr;
+  return shaderCapabilityFlag(c, cap);  // GL 2.0 program enables (shader_draw.cpp)
 }
 
 ClientArray* clientArray(GlContext& c, GLenum array) {

@@ -1,0 +1,47 @@
+/* glsl_point_size.c - point sizes with programs (GL 2.1 section 2.15.4): with
+ * GL_VERTEX_PROGRAM_POINT_SIZE enabled the vertex shader's gl_PointSize (2..12, from a generic
+ * attribute) sizes each point; disabled, glPointSize does (5) even though the shader writes
+ * gl_PointSize; glIsEnabled reports the enable. Colours from gl_Color. */
+#include "glsl_oracle.h"
+
+static const char *kVertex =
+    "#version 120\n"
+    "attribute float size;\n"
+    "void main() { gl_FrontColor = gl_Color; gl_PointSize = size; gl_Position = ftransform(); }\n";
+static const char *kFragment = "#version 120\nvoid main() { gl_FragColor = gl_Color; }\n";
+
+static void bindSize(GLuint p) { glBindAttribLocation(p, 1, "size"); }
+
+void draw(void)
+{
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, kOracleWidth, 0.0, kOracleHeight, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glslProgram("points", kVertex, kFragment, bindSize);
+    glPointSize(5.0f);
+    glEnable(GL_VERTEX_PROGRAM_POINT_SIZE);
+    oracleReportEnabled("program-point-size", GL_VERTEX_PROGRAM_POINT_SIZE);
+    /* Outside glBegin/glEnd: glint takes generic attributes between them as current values only. */
+    for (int i = 0; i < 6; ++i) {
+        glVertexAttrib1f(1, 2.0f + 2.0f * i);
+        glBegin(GL_POINTS);
+        glColor3f(1.0f, 0.3f + 0.1f * i, 0.2f);
+        glVertex2f(20.3f + 24.0f * i, 80.3f);
+        glEnd();
+    }
+    glDisable(GL_VERTEX_PROGRAM_POINT_SIZE);
+    oracleReportEnabled("program-point-size", GL_VERTEX_PROGRAM_POINT_SIZE);
+    glBegin(GL_POINTS);
+    for (int i = 0; i < 6; ++i) {
+        glColor3f(0.2f, 0.5f + 0.08f * i, 1.0f);
+        glVertexAttrib1f(1, 12.0f);
+        glVertex2f(20.3f + 24.0f * i, 35.3f);
+    }
+    glEnd();
+    glUseProgram(0);
+    oracleReportError("after-draw");
+}
