@@ -798,6 +798,7 @@ void emitVertex(GlContext& c, const glint::Vec4& position) {
   b.attribs[kAttribEdgeFlag].push_back({cur.edgeFlag ? 1.0f : 0.0f, 0.0f, 0.0f, 1.0f});
   for (int u = 0; u < kMaxTextureUnits; ++u) b.attribs[kAttribTexCoord0 + u].push_back(cur.texCoord[u]);
   ++b.count;
+  if (c.shaderPrivate) recordGenericVertex(c);  // generic attributes of this vertex (shader_attribs.cpp)
 }
 
 void setCurrentColor(GlContext& c, const glint::Vec4& color) {

@@ -57,6 +57,17 @@ void getVertexAttrib(GlContext& c, GLuint index, GLenum pname, T* params) {
 
 }  // namespace
 
+void recordGenericVertex(GlContext& c) {
+  ShaderState* s = shaderStateIfAny(c);
+  if (!s || !s->current) return;
+  const size_t index = c.batch.count - 1;
+  for (int g = 1; g < kMaxVertexAttribs; ++g) {
+    std::vector<Vec4>& v = s->batchGeneric[size_t(g)];
+    v.resize(index, s->genericCurrent[size_t(g)]);  // vertices recorded before (or after a clear)
+    v.push_back(s->genericCurrent[size_t(g)]);
+  }
+}
+
 bool genericArrayZeroEnabled(const GlContext& c) {
   const ShaderState* s = shaderStateIfAny(c);
   if (!s || !s->current) return false;

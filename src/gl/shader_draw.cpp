@@ -51,6 +51,15 @@ VertexAttribute genericStream(const GenericArray& a) {
   return va;
 }
 
+VertexAttribute vec4Stream(const std::vector<Vec4>& v, uint32_t count) {
+  VertexAttribute va;
+  va.data = v.data();
+  va.sizeBytes = size_t(count) * sizeof(Vec4);
+  va.components = 4;
+  va.stride = sizeof(Vec4);
+  return va;
+}
+
 VertexAttribute constantStream(Vec4 v) {
   VertexAttribute va;
   va.value = v;
@@ -126,6 +135,9 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   updateBuiltinUniforms(c, p);
   bindSamplers(c, p);
 
+  // An immediate-mode batch: its generic attributes were recorded per vertex.
+  const bool fromBatch = !s->arrayDraw && !attributes.empty() && c.batch.count > 0 &&
+                         attributes[kAttribPosition].data == c.batch.attribs[kAttribPosition].data();
   std::array<VertexAttribute, kMaxAttributes> streams{};
   for (const AttributeSource& src : p.sources) {
     VertexAttribute& va = streams[size_t(src.location)];
@@ -135,8 +147,10 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
       if (src.ffSlot == kAttribPosition && s->arrayDraw && s->generic[0].enabled) va = genericStream(s->generic[0]);
     } else if (src.generic >= 0 && src.generic < kMaxVertexAttribs) {
       const int g = src.generic;
+      const std::vector<Vec4>& recorded = s->batchGeneric[size_t(g)];
       if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(s->generic[size_t(g)]);
       else if (g == 0 && !attributes.empty()) va = attributes[kAttribPosition];
+      else if (fromBatch && recorded.size() >= c.batch.count) va = vec4Stream(recorded, c.batch.count);
       else va = constantStream(s->genericCurrent[size_t(g)]);
     } else {
       va = constantStream(src.constant);

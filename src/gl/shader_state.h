@@ -107,6 +107,9 @@ struct ShaderState {
   bool vertexProgramPointSize = false;  // GL_VERTEX_PROGRAM_POINT_SIZE
   bool vertexProgramTwoSide = false;    // GL_VERTEX_PROGRAM_TWO_SIDE (stored; no back colours yet)
   bool arrayDraw = false;  // inside a vertex-array draw (arrays.cpp): generic arrays apply
+  // Per-vertex generic attributes of the immediate-mode batch (index = batch vertex), recorded
+  // while a program is current.
+  std::array<std::vector<Vec4>, kMaxVertexAttribs> batchGeneric{};
   // Render state of the last program draw, valid while the frame token lives.
   uint64_t renderStateSerial = 0;
   const RenderState* renderState = nullptr;
@@ -152,6 +155,9 @@ int queryVertexArrayState(GlContext& c, GLenum pname, double* values);  // shade
 // AttribSlot order; generic attributes are added here) and returns true.
 bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute> attributes, uint32_t first,
                      uint32_t count, const IndexInput* indices);
+// draw.cpp's emitVertex: records the current generic attributes for the vertex just added to
+// the immediate-mode batch.
+void recordGenericVertex(GlContext& c);
 // arrays.cpp: whether generic arrays provide the vertices (with a program in use) when the
 // conventional vertex array is off: generic array 0 (GL 2.1 section 2.8), any in a core profile; ProgramArrayDraw marks a vertex-array draw, to which the
 // generic arrays apply.

@@ -1,7 +1,8 @@
 /* glsl_point_size.c - point sizes with programs (GL 2.1 section 2.15.4): with
  * GL_VERTEX_PROGRAM_POINT_SIZE enabled the vertex shader's gl_PointSize (2..12, from a generic
- * attribute) sizes each point; disabled, glPointSize does (5) even though the shader writes
- * gl_PointSize; glIsEnabled reports the enable. Colours from gl_Color. */
+ * attribute set per vertex between glBegin and glEnd) sizes each point; disabled, glPointSize
+ * does (5) even though the shader writes gl_PointSize; glIsEnabled reports the enable. Colours
+ * from gl_Color. */
 #include "glsl_oracle.h"
 
 static const char *kVertex =
@@ -25,14 +26,13 @@ void draw(void)
     glPointSize(5.0f);
     glEnable(GL_VERTEX_PROGRAM_POINT_SIZE);
     oracleReportEnabled("program-point-size", GL_VERTEX_PROGRAM_POINT_SIZE);
-    /* Outside glBegin/glEnd: glint takes generic attributes between them as current values only. */
+    glBegin(GL_POINTS);
     for (int i = 0; i < 6; ++i) {
-        glVertexAttrib1f(1, 2.0f + 2.0f * i);
-        glBegin(GL_POINTS);
         glColor3f(1.0f, 0.3f + 0.1f * i, 0.2f);
+        glVertexAttrib1f(1, 2.0f + 2.0f * i);
         glVertex2f(20.3f + 24.0f * i, 80.3f);
-        glEnd();
     }
+    glEnd();
     glDisable(GL_VERTEX_PROGRAM_POINT_SIZE);
     oracleReportEnabled("program-point-size", GL_VERTEX_PROGRAM_POINT_SIZE);
     glBegin(GL_POINTS);
