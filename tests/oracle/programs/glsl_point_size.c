@@ -1,8 +1,9 @@
 /* glsl_point_size.c - point sizes with programs (GL 2.1 section 2.15.4): with
- * GL_VERTEX_PROGRAM_POINT_SIZE enabled the vertex shader's gl_PointSize (2..12, from a generic
+ * GL_VERTEX_PROGRAM_POINT_SIZE enabled the vertex shader's gl_PointSize (3..13, from a generic
  * attribute set per vertex between glBegin and glEnd) sizes each point; disabled, glPointSize
- * does (5) even though the shader writes gl_PointSize; glIsEnabled reports the enable. Colours
- * from gl_Color. */
+ * (5) does; glIsEnabled reports the enable. Colours from gl_Color. The disabled row's shader
+ * writes the same size as glPointSize: Mesa's softpipe keeps using gl_PointSize with the enable
+ * off (llvmpipe and glint do not), and the program must draw alike on both Mesa drivers. */
 #include "glsl_oracle.h"
 
 static const char *kVertex =
@@ -29,8 +30,8 @@ void draw(void)
     glBegin(GL_POINTS);
     for (int i = 0; i < 6; ++i) {
         glColor3f(1.0f, 0.3f + 0.1f * i, 0.2f);
-        glVertexAttrib1f(1, 2.0f + 2.0f * i);
-        glVertex2f(20.3f + 24.0f * i, 80.3f);
+        glVertexAttrib1f(1, 3.0f + 2.0f * i);
+        glVertex2f(20.5f + 24.0f * i, 80.5f);
     }
     glEnd();
     glDisable(GL_VERTEX_PROGRAM_POINT_SIZE);
@@ -38,8 +39,8 @@ void draw(void)
     glBegin(GL_POINTS);
     for (int i = 0; i < 6; ++i) {
         glColor3f(0.2f, 0.5f + 0.08f * i, 1.0f);
-        glVertexAttrib1f(1, 12.0f);
-        glVertex2f(20.3f + 24.0f * i, 35.3f);
+        glVertexAttrib1f(1, 5.0f);
+        glVertex2f(20.5f + 24.0f * i, 35.5f);
     }
     glEnd();
     glUseProgram(0);
