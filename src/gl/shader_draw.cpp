@@ -3,6 +3,8 @@
 // them, the generic attribute arrays and current values onto the program's attribute
 // locations, writes the built-in uniforms, binds each sampler's texture unit, and issues the
 // DrawCall with the GLSL program instead of the fixed-function one. Also glDrawBuffers.
+#include <cstring>
+
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 
@@ -102,8 +104,12 @@ void bindSamplers(GlContext& c, ProgramObject& p) {
       const std::shared_ptr<TextureObject>& t = c.s.texture.unit[size_t(unit)].bound[size_t(targetIndex(u.samplerType))];
       if (!t) continue;
       c.frame.keepAlive.push_back(t);
+      const size_t u8 = size_t(unit);
+      if (p.unitTexture[u8] == &t->texture && std::memcmp(&p.unitSampler[u8], &t->sampler, sizeof(SamplerState)) == 0) continue;
       settleProgram(c, p);
       p.program->bindTexture(unit, &t->texture, t->sampler);
+      p.unitTexture[u8] = &t->texture;
+      p.unitSampler[u8] = t->sampler;
     }
   }
 }

@@ -234,6 +234,7 @@ void linkProgram(GlContext& c, ProgramObject& p) {
       p.locations.push_back({u.arraySize > 1 ? u.name + "[" + std::to_string(e) + "]" : u.name, u, e});
   }
   p.writesPointSize = false;
+  p.unitTexture.fill(nullptr);
   p.linked = true;
 }
 

@@ -71,6 +71,9 @@ struct ProgramObject {
   };
   std::vector<BuiltinUniform> builtins;
   bool writesPointSize = false;
+  // What each texture unit was last bound to in the program (rebinding waits for queued draws).
+  std::array<const Texture*, kMaxTextureUnits> unitTexture{};
+  std::array<SamplerState, kMaxTextureUnits> unitSampler{};
   bool inFlight = false;  // drawn since the device last flushed: flush before changing it
 };
 
