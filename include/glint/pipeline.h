@@ -44,6 +44,7 @@ enum class Primitive : uint8_t {
   Quads,
   QuadStrip,
   Polygon,
+  Patches,  // DrawCall::patchVertices elements per patch; needs a tessellation evaluation shader
 };
 const char* primitiveName(Primitive p);
 
@@ -155,6 +156,68 @@ class GeometryShader {
   virtual int maxVertices() const = 0;
 };
 
+// ---------------------------------------------------------------------------------------------
+// Tessellation (GL 4.6 section 11.2): patches -> [control shader] -> fixed-function tessellator
+// -> evaluation shader -> [geometry shader] -> primitive assembly. src/pipeline/tessellator.h
+// documents the patterns the tessellator generates.
+
+inline constexpr int kMaxPatchVertices = 32;  // GL_MAX_PATCH_VERTICES
+inline constexpr int kMaxPatchVaryings = 32;  // scalar per-patch outputs of the control stage
+inline constexpr float kMaxTessLevel = 64.0f;  // GL_MAX_TESS_GEN_LEVEL
+
+enum class TessDomain : uint8_t { Triangles, Quads, Isolines };
+enum class TessSpacing : uint8_t { Equal, FractionalEven, FractionalOdd };
+
+// The evaluation shader's input layout qualifiers.
+struct TessLayout {
+  TessDomain domain = TessDomain::Triangles;
+  TessSpacing spacing = TessSpacing::Equal;
+  bool clockwise = false;  // orientation of generated triangles in the (u, v) plane
+  bool pointMode = false;
+};
+
+// gl_TessLevelOuter / gl_TessLevelInner. Triangles use outer[0..2] (the edges u = 0, v = 0,
+// w = 0) and inner[0]; quads outer[0..3] (u = 0, v = 0, u = 1, v = 1) and inner[0] (along u),
+// inner[1] (along v); isolines outer[0] (line count) and outer[1] (segments per line).
+struct TessLevels {
+  float outer[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  float inner[2] = {1.0f, 1.0f};
+};
+
+// What the control stage produces for one patch: outputVertices() control points, per-patch
+// varyings and the levels.
+struct TessControlOutput {
+  std::span<GeometryVertex> vertices;
+  float patch[kMaxPatchVaryings] = {};
+  TessLevels levels;  // preset to DrawCall::patchDefaultLevels
+};
+
+// Runs once per patch (all of GL's per-control-point invocations of one patch at once).
+class TessControlShader {
+ public:
+  virtual ~TessControlShader() = default;
+  // `in` holds the patch's DrawCall::patchVertices vertices as the vertex shader produced them.
+  virtual void run(std::span<const GeometryVertex> in, uint32_t primitiveId, TessControlOutput& out) const = 0;
+  virtual int outputVertices() const = 0;  // 1 .. kMaxPatchVertices
+};
+
+// One block of up to kLanes vertices the tessellator generated in one patch.
+struct TessEvaluationInput {
+  Vec3v tessCoord;  // (u, v, w) for triangles; (u, v, 0) for quads and isolines
+  simd::Mask active;
+  uint32_t primitiveId = 0;
+  std::span<const GeometryVertex> controlPoints;
+  const float* patch = nullptr;  // kMaxPatchVaryings per-patch values
+  TessLevels levels;             // as the control stage wrote them (before clamping)
+};
+
+class TessEvaluationShader {
+ public:
+  virtual ~TessEvaluationShader() = default;
+  virtual void run(const TessEvaluationInput& in, VertexOutput& out) const = 0;
+  virtual TessLayout layout() const = 0;
+};
+
 // Shaders from lambdas (or any callable): makeVertexShader([=](const VertexInput&, VertexOutput&) {...}).
 template <class F>
 class LambdaVertexShader final : public VertexShader {
@@ -217,6 +280,11 @@ struct Program {
   int colorOutputCount = 1;
   bool writesDepth = false;
   bool mayDiscard = false;
+  // Tessellation: with an evaluation shader a program draws Primitive::Patches only. Without a
+  // control shader the patch's vertices are its control points and the levels are the draw's
+  // patchDefaultLevels. varyingCount covers every stage's varyings.
+  const TessControlShader* tessControl = nullptr;
+  const TessEvaluationShader* tessEvaluation = nullptr;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -338,6 +406,8 @@ struct DrawCall {
   const Program* program = nullptr;
   const RenderState* state = nullptr;
   Framebuffer* target = nullptr;
+  int patchVertices = 3;         // glPatchParameteri(GL_PATCH_VERTICES), 1 .. kMaxPatchVertices
+  TessLevels patchDefaultLevels;  // GL_PATCH_DEFAULT_OUTER_LEVEL / _INNER_LEVEL
 };
 
 struct ClearRequest {

@@ -16,6 +16,7 @@ uint32_t primitiveCount(Primitive p, size_t count) {
     case Primitive::Quads: n = count / 4; break;
     case Primitive::QuadStrip: n = count >= 4 ? (count - 2) / 2 : 0; break;
     case Primitive::Polygon: n = count >= 3 ? 1 : 0; break;
+    case Primitive::Patches: break;  // counted by the tessellation stage (patch size is per draw)
   }
   return uint32_t(n);
 }
@@ -36,6 +37,7 @@ const char* primitiveName(Primitive p) {
     case Primitive::Quads: return "quads";
     case Primitive::QuadStrip: return "quad strip";
     case Primitive::Polygon: return "polygon";
+    case Primitive::Patches: return "patches";
   }
   return "?";
 }

@@ -130,6 +130,7 @@ void assemble(Primitive type, size_t count, uint32_t firstPrimitiveId, GetElt&& 
         ++id;
       }
       break;
+    case Primitive::Patches: break;  // patches go to the tessellation stage (tessellation.h)
   }
 }
 

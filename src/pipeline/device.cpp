@@ -25,6 +25,7 @@
 #include "pipeline/observer.h"
 #include "pipeline/raster.h"
 #include "pipeline/setup.h"
+#include "pipeline/tessellation.h"
 #include "pipeline/vertex.h"
 #include "pipeline/vertex_processing.h"
 
@@ -100,6 +101,8 @@ struct Device::Impl {
   struct Chunk {
     ShadedVertices vertices;
     ShadedVertices gsVertices;
+    ShadedVertices tessVertices;  // one patch's tessellated vertices (tessellation.h)
+    PatchScratch patch;
     std::vector<uint32_t> ids;         // vertex ids to shade
     std::vector<uint32_t> slots;       // element -> vertex slot, or kRestartMarker
     std::vector<uint8_t> edgeFlags;    // per slot
@@ -230,6 +233,11 @@ struct Device::Impl {
 
     c.setup.begin(draw, c.arena, c.vertices.layout(), &Impl::binPrimitive, &c);
     c.clipper.configure(c.vertices.layout(), job.guardBand);
+    if (call.primitive == Primitive::Patches) {
+      runPatches(c, call, *draw, job, count, firstPrimitiveId);
+      if (detailedStatistics) c.primitiveSeconds += std::chrono::duration<double>(Clock::now() - primitivesStart).count();
+      return;
+    }
 
     // Runs between restart markers.
     uint32_t primitiveId = firstPrimitiveId;
@@ -359,12 +367,15 @@ struct Device::Impl {
 
   const VertexShadingJob* currentJob = nullptr;
 
-  void runGeometryShader(Chunk& c, const DrawContext& draw, const AssembledPrimitive& p) {
+  // `source` (default: the chunk's vertex-shaded vertices) holds the primitive's vertices.
+  void runGeometryShader(Chunk& c, const DrawContext& draw, const AssembledPrimitive& p,
+                         const ShadedVertices* source = nullptr) {
     const GeometryShader& gs = *draw.program->geometry;
-    const VertexLayout& layout = c.vertices.layout();
+    const ShadedVertices& verts = source ? *source : c.vertices;
+    const VertexLayout& layout = verts.layout();
     GeometryVertex in[3];
     for (int k = 0; k < p.vertexCount; ++k) {
-      const float* src = c.vertices.vertex(p.v[k]);
+      const float* src = verts.vertex(p.v[k]);
       in[k].position = Vec4(src[0], src[1], src[2], src[3]);
       in[k].pointSize = src[VertexLayout::kPointSize];
       for (int i = 0; i < layout.clipDistanceCount; ++i) in[k].clipDistance[i] = src[VertexLayout::kClipDistance + i];
@@ -377,8 +388,59 @@ struct Device::Impl {
     emitter.endPrimitive();
   }
 
+  // Tessellation (tessellation.h): each run of patchVertices elements (restart markers start a
+  // new run) is one patch; its generated primitives go on like assembled ones.
+  void runPatches(Chunk& c, const DrawCall& call, const DrawContext& draw, const VertexShadingJob& job, uint32_t count,
+                  uint32_t primitiveId) {
+    PatchJob patchJob;
+    patchJob.program = call.program;
+    patchJob.patchVertices = call.patchVertices;
+    patchJob.defaultLevels = call.patchDefaultLevels;
+    patchJob.guardBand = job.guardBand;
+    patchJob.clipPlanes = job.clipPlanes;
+    const uint32_t n = uint32_t(call.patchVertices);
+    uint32_t runStart = 0;
+    for (uint32_t i = 0; i < count; ++i) {
+      if (c.slots[i] == kRestartMarker) {
+        runStart = i + 1;
+        continue;
+      }
+      if (i + 1 - runStart < n) continue;
+      const uint32_t* slots = c.slots.data() + i + 1 - n;
+      runStart = i + 1;
+      const uint32_t id = primitiveId++;
+      if (!tessellatePatch(patchJob, c.vertices, slots, id, c.patch, c.tessVertices)) continue;
+      const TessellatedPatch& t = c.patch.generated;
+      const int per = t.verticesPerPrimitive;
+      const Primitive type = per == 3 ? Primitive::Triangles : per == 2 ? Primitive::Lines : Primitive::Points;
+      float carry = 0.0f;
+      for (size_t k = 0; k + size_t(per) <= t.indices.size(); k += size_t(per)) {
+        AssembledPrimitive p{};
+        for (int e = 0; e < per; ++e) p.v[e] = t.indices[k + size_t(e)];
+        p.vertexCount = uint8_t(per);
+        p.edgeMask = 7;
+        p.provoking = p.v[per - 1];
+        p.primitiveId = id;
+        ++c.primitivesAssembled;
+        if (call.program->geometry)
+          runGeometryShader(c, draw, p, &c.tessVertices);
+        else
+          processPrimitive(c, c.tessVertices, p, nullptr, carry, type);
+      }
+    }
+  }
+
   bool draw(const DrawCall& call) {
     if (!call.program || !call.program->vertex || !call.program->fragment || !call.state || !call.target) return false;
+    // GL 4.6 section 10.1.15 / 11.2: patches need an evaluation shader, and an evaluation shader
+    // draws nothing but patches.
+    if ((call.primitive == Primitive::Patches) != (call.program->tessEvaluation != nullptr)) return false;
+    if (call.primitive == Primitive::Patches) {
+      if (call.patchVertices < 1 || call.patchVertices > kMaxPatchVertices) return false;
+      if (call.program->tessControl &&
+          (call.program->tessControl->outputVertices() < 1 || call.program->tessControl->outputVertices() > kMaxPatchVertices))
+        return false;
+    }
     if (!call.target->isComplete()) return false;
     const Program& program = *call.program;
     if (program.varyingCount < 0 || program.varyingCount > kMaxVaryings) return false;
