@@ -45,12 +45,32 @@ struct CompileResult {
   bool ok() const { return program != nullptr; }
 };
 
-enum class Stage : uint8_t { Vertex, Fragment };
+enum class Stage : uint8_t { Vertex, Fragment, TessControl, TessEvaluation, Geometry };
+
+// One stage's code: GLSL source, or a SPIR-V module (one entry point of that stage, SPIR-V 1.0,
+// as glslangValidator -G emits it; its interface is matched by name like GLSL's, else by
+// location). Neither = the stage is absent.
+struct ShaderSource {
+  std::string_view glsl;
+  std::span<const uint32_t> spirv;
+};
+
+// Every stage of a program; vertex and fragment are required, tessellation control needs
+// tessellation evaluation. Geometry shaders: points/lines/triangles in, points/line_strip/
+// triangle_strip out, max_vertices, invocations. Tessellation: the evaluation shader's layout
+// (domain, spacing, cw/ccw, point_mode) drives glint's tessellator; draw Primitive::Patches with
+// DrawCall::patchVertices. A tessellation control shader runs its invocations as SIMD lanes, so
+// barrier() makes every invocation's outputs visible to the others (among the first 8
+// invocations of a patch; with more than 8 output vertices, among each group of 8).
+struct ShaderStages {
+  ShaderSource vertex, tessControl, tessEvaluation, geometry, fragment;
+};
 
 class Program {
  public:
   static CompileResult compile(std::string_view vertexSource, std::string_view fragmentSource,
                                const CompileOptions& options = {});
+  static CompileResult compile(const ShaderStages& stages, const CompileOptions& options = {});
   ~Program();
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;

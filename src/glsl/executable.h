@@ -42,6 +42,8 @@ enum class Op : uint8_t {
   // ops with operand lists in Executable::lists (a = first list index)
   Texture,   // b = index into Executable::textureOps
   Inverse4,  // list: 16 source regs, 16 destination regs (column-major)
+  // geometry and tessellation control stages: handed to execute()'s StageSink
+  EmitVertex, EndPrimitive, Barrier,
 };
 
 struct Instr {
@@ -91,6 +93,7 @@ enum class ScalarKind : uint8_t { Float, Int, UInt, Bool };
 enum class Builtin : uint8_t {
   None, Position, PointSize, ClipDistance, VertexId, InstanceId, FragCoord, FrontFacing, PointCoord,
   PrimitiveId, FragDepth, FragColor, FragData, HelperInvocation,
+  InvocationId, TessCoord, TessLevelOuter, TessLevelInner, PatchVertices,
 };
 
 // One input or output of a stage: a run of scalar registers.
@@ -102,6 +105,11 @@ struct InterfaceVar {
   Reg base = 0;
   std::vector<ScalarKind> kinds;  // one per scalar component
   int columns = 1;                // vertex attributes: locations a matrix or array takes
+  // Per-vertex arrays of the tessellation and geometry stages (gl_in[], tcs_out[]): element i
+  // starts at base + i * stride; kinds describe one element. 0 for everything else.
+  int vertices = 0;
+  uint32_t stride = 0;
+  bool patch = false;  // `patch` qualified (tessellation control outputs, evaluation inputs)
 };
 
 // A uniform leaf (scalar, vector or matrix, or an array of those) with its GLSL name.
@@ -141,6 +149,13 @@ struct Executable {
   std::vector<InterfaceVar> inputs, outputs;
   bool usesDiscard = false;
   bool usesDerivatives = false;
+  // Execution modes of the tessellation and geometry stages (src/glsl/stages.h).
+  int outputVertices = 0;  // tessellation control: layout(vertices); geometry: max_vertices
+  TessLayout tessLayout;    // tessellation evaluation (or control) input layout
+  bool hasTessDomain = false;
+  Primitive geometryInput = Primitive::Triangles;       // Points, Lines or Triangles
+  Primitive geometryOutput = Primitive::TriangleStrip;  // Points, LineStrip or TriangleStrip
+  int invocations = 1;
   std::string disassembly;
 };
 

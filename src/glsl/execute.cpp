@@ -163,7 +163,7 @@ void runTexture(const TextureOp& t, Float* r, const SlotBinding& b, Float* resul
 
 inline void write(Float* r, Reg d, Float v, Mask m, bool full) { r[d] = full ? v : simd::select(m, v, r[d]); }
 
-void runBlock(const Executable& x, const Block& block, Float* r, const SlotBinding* slots, Mask m) {
+void runBlock(const Executable& x, const Block& block, Float* r, const SlotBinding* slots, Mask m, StageSink* sink) {
   const bool full = simd::all(m);
   const Instr* code = x.code.data();
   for (uint32_t pc = block.begin; pc < block.end; ++pc) {
@@ -370,6 +370,15 @@ void runBlock(const Executable& x, const Block& block, Float* r, const SlotBindi
         for (int k = 0; k < 16; ++k) write(r, list[16 + k], out[k], m, full);
         continue;
       }
+      case Op::EmitVertex:
+        if (sink) sink->emitVertex(r, m);
+        continue;
+      case Op::EndPrimitive:
+        if (sink) sink->endPrimitive(m);
+        continue;
+      case Op::Barrier:
+        if (sink) sink->barrier(r);
+        continue;
     }
     write(r, in.dst, v, m, full);
   }
@@ -386,7 +395,7 @@ void takeEdge(const Executable& x, const Edge& e, Float* r, Mask lanes, std::vec
 
 }  // namespace
 
-Mask execute(const Executable& x, Float* r, const SlotBinding* slots, Mask initial) {
+Mask execute(const Executable& x, Float* r, const SlotBinding* slots, Mask initial, StageSink* sink) {
   thread_local std::vector<Mask> pending;
   pending.assign(x.blocks.size(), Mask::none());
   pending[0] = initial;
@@ -400,7 +409,7 @@ Mask execute(const Executable& x, Float* r, const SlotBinding* slots, Mask initi
     }
     pending[i] = Mask::none();
     const Block& b = x.blocks[i];
-    runBlock(x, b, r, slots, m);
+    runBlock(x, b, r, slots, m, sink);
     size_t next = i + 1;
     auto follow = [&](const Edge& e, Mask lanes) {
       if (simd::none(lanes)) return;

@@ -15,8 +15,21 @@ struct SlotBinding {
   SamplerState sampler;
 };
 
+// Where the geometry and tessellation control stages' EmitVertex, EndPrimitive and barrier go
+// (src/glsl/stages.cpp), with the register file and the lanes that execute them.
+class StageSink {
+ public:
+  virtual void emitVertex(const simd::Float* regs, simd::Mask lanes) = 0;
+  virtual void endPrimitive(simd::Mask lanes) = 0;
+  virtual void barrier(simd::Float* regs) = 0;
+
+ protected:
+  ~StageSink() = default;
+};
+
 // Executes `x` on `regs` (registerCount registers, constants, uniforms and inputs loaded) for the
 // lanes in `initial`. Returns the lanes that executed a discard.
-simd::Mask execute(const Executable& x, simd::Float* regs, const SlotBinding* slots, simd::Mask initial);
+simd::Mask execute(const Executable& x, simd::Float* regs, const SlotBinding* slots, simd::Mask initial,
+                   StageSink* sink = nullptr);
 
 }  // namespace glint::glsl

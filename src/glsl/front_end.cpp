@@ -98,6 +98,60 @@ FrontEndResult compileToSpirv(std::string_view vertexSource, std::string_view fr
   return result;
 }
 
+StagesResult compileStagesToSpirv(const std::string_view (&sources)[kStageCount],
+                                  const std::vector<uint32_t> (&spirvIn)[kStageCount]) {
+  static constexpr EShLanguage kLanguages[kStageCount] = {EShLangVertex, EShLangFragment, EShLangTessControl,
+                                                         EShLangTessEvaluation, EShLangGeometry};
+  static constexpr const char* kNames[kStageCount] = {"vertex", "fragment", "tessellation control",
+                                                      "tessellation evaluation", "geometry"};
+  initializeGlslang();
+  std::lock_guard lock(glslangMutex());
+  StagesResult result;
+  std::unique_ptr<glslang::TShader> shaders[kStageCount];
+  bool ok = true, anyGlsl = false;
+  for (int s = 0; s < kStageCount; ++s) {
+    if (!spirvIn[s].empty() || sources[s].empty()) continue;
+    shaders[s] = std::make_unique<glslang::TShader>(kLanguages[s]);
+    ok &= parseStage(*shaders[s], sources[s], kNames[s], result.log);
+    anyGlsl = true;
+  }
+  if (!ok) return result;
+  glslang::TProgram program;
+  if (anyGlsl) {
+    for (auto& shader : shaders)
+      if (shader) program.addShader(shader.get());
+    if (!program.link(EShMsgDefault)) {
+      result.log += std::string("link:\n") + program.getInfoLog();
+      return result;
+    }
+  }
+  glslang::SpvOptions options;
+  options.disableOptimizer = true;
+  options.validate = false;
+  for (int s = 0; s < kStageCount; ++s) {
+    std::vector<uint32_t>& out = result.spirv[s];
+    if (!spirvIn[s].empty()) {
+      out = spirvIn[s];
+      if (out.size() < 5) {
+        result.log += std::string(kNames[s]) + " shader: SPIR-V module too short\n";
+        return result;
+      }
+    } else if (shaders[s]) {
+      spv::SpvBuildLogger logger;
+      glslang::GlslangToSpv(*program.getIntermediate(kLanguages[s]), out, &logger, &options);
+      if (out.size() < 5) {
+        result.log += "SPIR-V generation failed:\n" + logger.getAllMessages();
+        return result;
+      }
+    } else {
+      continue;
+    }
+    if (!optimize(out, result.log)) return result;
+  }
+  result.ok = true;
+  return result;
+}
+
 std::string disassemble(const std::vector<uint32_t>& spirv) {
   spvtools::SpirvTools tools(SPV_ENV_UNIVERSAL_1_0);
   std::string text;

@@ -19,6 +19,19 @@ struct FrontEndResult {
 
 FrontEndResult compileToSpirv(std::string_view vertexSource, std::string_view fragmentSource);
 
+// Any set of stages, indexed like glsl::Stage (vertex, fragment, tessellation control,
+// tessellation evaluation, geometry). A stage with GLSL source is parsed and linked with the other
+// GLSL stages; a stage given as SPIR-V (non-empty spirvIn) is only optimized; a stage with
+// neither is absent.
+inline constexpr int kStageCount = 5;
+struct StagesResult {
+  bool ok = false;
+  std::string log;
+  std::vector<uint32_t> spirv[kStageCount];
+};
+StagesResult compileStagesToSpirv(const std::string_view (&sources)[kStageCount],
+                                  const std::vector<uint32_t> (&spirvIn)[kStageCount]);
+
 // SPIR-V as text, for diagnostics.
 std::string disassemble(const std::vector<uint32_t>& spirv);
 

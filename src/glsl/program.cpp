@@ -6,6 +6,7 @@
 #include "glint/glsl.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <charconv>
@@ -32,6 +33,16 @@ struct Link {
   ScalarKind kind;
 };
 
+// A tessellation or geometry stage's per-vertex register run, element i at reg + i * stride,
+// and the GeometryVertex field it is loaded from or stored to (see readSource).
+struct VertexLink {
+  Reg reg;
+  uint32_t stride;
+  int vertices;
+  int source;
+  ScalarKind kind;
+};
+
 struct StageState {
   Executable exe;
   uint64_t serial = nextSerial++;
@@ -39,6 +50,9 @@ struct StageState {
   std::vector<SlotBinding> slots;
   std::vector<Link> inputs;   // vertex: slot = attribute * 4 + component; fragment: varying index
   std::vector<Link> outputs;  // vertex: varying index; fragment: color * 4 + component
+  // Tessellation and geometry stages: per-vertex arrays, and patch values (TessControlOutput::patch).
+  std::vector<VertexLink> vertexInputs, vertexOutputs;
+  std::vector<Link> patchInputs, patchOutputs;
 };
 
 // A register file per thread and stage, refreshed when the stage's uniforms change.
@@ -160,6 +174,223 @@ class GlslFragmentShader final : public FragmentShader {
   const InterfaceVar *fragCoord_, *frontFacing_, *pointCoord_, *primitiveId_, *helper_, *depth_;
 };
 
+// ---- tessellation and geometry stages ---------------------------------------------------------
+// Their per-vertex inputs (gl_in[], user arrays) come from GeometryVertex fields, broadcast to
+// every lane; a VertexLink names the field: a varying slot (>= 0) or a fixed field (below).
+constexpr int kSourcePointSize = -5;
+int positionSource(int c) { return -1 - c; }
+int clipSource(int i) { return -6 - i; }
+
+float readSource(const GeometryVertex& v, int source) {
+  if (source >= 0) return v.varyings[source];
+  if (source >= -4) return v.position[-1 - source];
+  if (source == kSourcePointSize) return v.pointSize;
+  return v.clipDistance[-6 - source];
+}
+void writeSource(GeometryVertex& v, int source, float value) {
+  if (source >= 0) v.varyings[source] = value;
+  else if (source >= -4) v.position[-1 - source] = value;
+  else if (source == kSourcePointSize) v.pointSize = value;
+  else v.clipDistance[-6 - source] = value;
+}
+
+void loadVertexInputs(const StageState& s, std::span<const GeometryVertex> in, Float* r) {
+  for (const VertexLink& l : s.vertexInputs)
+    for (int i = 0; i < l.vertices && i < int(in.size()); ++i)
+      r[l.reg + uint32_t(i) * l.stride] = toRegister(Float(readSource(in[size_t(i)], l.source)), l.kind);
+}
+
+void setInt(Float* r, const InterfaceVar* v, Int value) {
+  if (v) r[v->base] = simd::bitcastToFloat(value);
+}
+
+// Patch outputs of a tessellation control shader start as this NaN pattern, so after a run the
+// lanes (invocations) that wrote one can be told apart from those that did not.
+constexpr int32_t kUnwritten = 0x7fa5a5a5;
+
+// The highest lane of `v` holding a written value, or -1.
+int writtenLane(Float v) {
+  const Int bits = simd::bitcastToInt(v);
+  for (int lane = simd::kLanes - 1; lane >= 0; --lane)
+    if (bits[lane] != kUnwritten) return lane;
+  return -1;
+}
+
+class GlslGeometryShader final : public GeometryShader {
+ public:
+  explicit GlslGeometryShader(const StageState& s) : s_(s) {
+    position_ = findBuiltin(s.exe.outputs, Builtin::Position);
+    pointSize_ = findBuiltin(s.exe.outputs, Builtin::PointSize);
+    clip_ = findBuiltin(s.exe.outputs, Builtin::ClipDistance);
+    primitiveId_ = findBuiltin(s.exe.inputs, Builtin::PrimitiveId);
+    invocationId_ = findBuiltin(s.exe.inputs, Builtin::InvocationId);
+  }
+  // One primitive per run, in lane 0: emitted vertices must come out in the shader's order.
+  void run(std::span<const GeometryVertex> in, uint32_t primitiveId, GeometryEmitter& out) const override {
+    Sink sink(*this, out);
+    for (int invocation = 0; invocation < std::max(s_.exe.invocations, 1); ++invocation) {
+      Float* r = registersFor(s_);
+      loadVertexInputs(s_, in, r);
+      setInt(r, primitiveId_, Int(int32_t(primitiveId)));
+      setInt(r, invocationId_, Int(invocation));
+      execute(s_.exe, r, s_.slots.data(), simd::Mask::firstLanes(1), &sink);
+      out.endPrimitive();
+    }
+  }
+  Primitive outputType() const override { return s_.exe.geometryOutput; }
+  int maxVertices() const override { return s_.exe.outputVertices * std::max(s_.exe.invocations, 1); }
+
+ private:
+  class Sink final : public StageSink {
+   public:
+    Sink(const GlslGeometryShader& gs, GeometryEmitter& out) : gs_(gs), out_(out) {}
+    void emitVertex(const Float* r, simd::Mask lanes) override {
+      if (!lanes[0]) return;
+      GeometryVertex v{};
+      v.position = Vec4(0.0f, 0.0f, 0.0f, 1.0f);
+      if (gs_.position_)
+        for (int c = 0; c < 4; ++c) v.position[c] = r[gs_.position_->base + uint32_t(c)][0];
+      v.pointSize = gs_.pointSize_ ? r[gs_.pointSize_->base][0] : 1.0f;
+      if (gs_.clip_)
+        for (size_t i = 0; i < gs_.clip_->kinds.size() && i < kMaxClipDistances; ++i) v.clipDistance[i] = r[gs_.clip_->base + i][0];
+      for (const Link& l : gs_.s_.outputs) v.varyings[l.slot] = fromRegister(r[l.reg], l.kind)[0];
+      out_.emitVertex(v);
+    }
+    void endPrimitive(simd::Mask lanes) override {
+      if (lanes[0]) out_.endPrimitive();
+    }
+    void barrier(Float*) override {}
+
+   private:
+    const GlslGeometryShader& gs_;
+    GeometryEmitter& out_;
+  };
+
+  const StageState& s_;
+  const InterfaceVar *position_, *pointSize_, *clip_, *primitiveId_, *invocationId_;
+};
+
+class GlslTessControlShader final : public TessControlShader {
+ public:
+  explicit GlslTessControlShader(const StageState& s) : s_(s) {
+    invocationId_ = findBuiltin(s.exe.inputs, Builtin::InvocationId);
+    primitiveId_ = findBuiltin(s.exe.inputs, Builtin::PrimitiveId);
+    patchVertices_ = findBuiltin(s.exe.inputs, Builtin::PatchVertices);
+    for (const Link& l : s.patchOutputs) patchRegs_.push_back(l.reg);
+    if (const InterfaceVar* o = findBuiltin(s.exe.outputs, Builtin::TessLevelOuter))
+      for (int k = 0; k < 4 && k < int(o->kinds.size()); ++k) outer_[k] = o->base + uint32_t(k);
+    if (const InterfaceVar* i = findBuiltin(s.exe.outputs, Builtin::TessLevelInner))
+      for (int k = 0; k < 2 && k < int(i->kinds.size()); ++k) inner_[k] = i->base + uint32_t(k);
+    for (Reg reg : outer_) if (reg != kNoReg) patchRegs_.push_back(reg);
+    for (Reg reg : inner_) if (reg != kNoReg) patchRegs_.push_back(reg);
+  }
+  // The patch's invocations run as lanes, 8 at a time.
+  void run(std::span<const GeometryVertex> in, uint32_t primitiveId, TessControlOutput& out) const override {
+    const int n = int(out.vertices.size());
+    for (int first = 0; first < n; first += simd::kLanes) {
+      const int lanes = std::min(simd::kLanes, n - first);
+      Float* r = registersFor(s_);
+      loadVertexInputs(s_, in, r);
+      setInt(r, invocationId_, Int::iota() + Int(first));
+      setInt(r, primitiveId_, Int(int32_t(primitiveId)));
+      setInt(r, patchVertices_, Int(int32_t(in.size())));
+      for (Reg reg : patchRegs_) r[reg] = simd::bitcastToFloat(Int(kUnwritten));
+      Sink sink(*this, first, lanes);
+      execute(s_.exe, r, s_.slots.data(), simd::Mask::firstLanes(lanes), &sink);
+      // Invocation i wrote its own control point's outputs, in its own lane.
+      for (const VertexLink& l : s_.vertexOutputs)
+        for (int i = first; i < first + lanes && i < l.vertices; ++i)
+          writeSource(out.vertices[size_t(i)], l.source, fromRegister(r[l.reg + uint32_t(i) * l.stride], l.kind)[i - first]);
+      for (const Link& l : s_.patchOutputs)
+        if (const int lane = writtenLane(r[l.reg]); lane >= 0) out.patch[l.slot] = fromRegister(r[l.reg], l.kind)[lane];
+      for (int k = 0; k < 4; ++k)
+        if (outer_[k] != kNoReg)
+          if (const int lane = writtenLane(r[outer_[k]]); lane >= 0) out.levels.outer[k] = r[outer_[k]][lane];
+      for (int k = 0; k < 2; ++k)
+        if (inner_[k] != kNoReg)
+          if (const int lane = writtenLane(r[inner_[k]]); lane >= 0) out.levels.inner[k] = r[inner_[k]][lane];
+    }
+  }
+  int outputVertices() const override { return std::clamp(s_.exe.outputVertices, 1, kMaxPatchVertices); }
+
+ private:
+  // barrier(): every invocation sees the per-vertex and patch outputs the others wrote before it.
+  class Sink final : public StageSink {
+   public:
+    Sink(const GlslTessControlShader& tcs, int first, int lanes) : tcs_(tcs), first_(first), lanes_(lanes) {}
+    void emitVertex(const Float*, simd::Mask) override {}
+    void endPrimitive(simd::Mask) override {}
+    void barrier(Float* r) override {
+      for (const VertexLink& l : tcs_.s_.vertexOutputs)
+        for (int i = first_; i < first_ + lanes_ && i < l.vertices; ++i) {
+          Float& v = r[l.reg + uint32_t(i) * l.stride];
+          v = Float(v[i - first_]);
+        }
+      for (Reg reg : tcs_.patchRegs_)
+        if (const int lane = writtenLane(r[reg]); lane >= 0) r[reg] = Float(r[reg][lane]);
+    }
+
+   private:
+    const GlslTessControlShader& tcs_;
+    int first_, lanes_;
+  };
+
+  const StageState& s_;
+  const InterfaceVar *invocationId_, *primitiveId_, *patchVertices_;
+  Reg outer_[4] = {kNoReg, kNoReg, kNoReg, kNoReg}, inner_[2] = {kNoReg, kNoReg};
+  std::vector<Reg> patchRegs_;
+};
+
+class GlslTessEvaluationShader final : public TessEvaluationShader {
+ public:
+  explicit GlslTessEvaluationShader(const StageState& s) : s_(s) {
+    position_ = findBuiltin(s.exe.outputs, Builtin::Position);
+    pointSize_ = findBuiltin(s.exe.outputs, Builtin::PointSize);
+    clip_ = findBuiltin(s.exe.outputs, Builtin::ClipDistance);
+    tessCoord_ = findBuiltin(s.exe.inputs, Builtin::TessCoord);
+    outer_ = findBuiltin(s.exe.inputs, Builtin::TessLevelOuter);
+    inner_ = findBuiltin(s.exe.inputs, Builtin::TessLevelInner);
+    primitiveId_ = findBuiltin(s.exe.inputs, Builtin::PrimitiveId);
+    patchVertices_ = findBuiltin(s.exe.inputs, Builtin::PatchVertices);
+  }
+  void run(const TessEvaluationInput& in, VertexOutput& out) const override {
+    Float* r = registersFor(s_);
+    loadVertexInputs(s_, in.controlPoints, r);
+    for (const Link& l : s_.patchInputs) r[l.reg] = toRegister(Float(in.patch[l.slot]), l.kind);
+    if (tessCoord_)
+      for (int c = 0; c < 3 && c < int(tessCoord_->kinds.size()); ++c) r[tessCoord_->base + uint32_t(c)] = in.tessCoord[c];
+    if (outer_)
+      for (int k = 0; k < 4 && k < int(outer_->kinds.size()); ++k) r[outer_->base + uint32_t(k)] = Float(in.levels.outer[k]);
+    if (inner_)
+      for (int k = 0; k < 2 && k < int(inner_->kinds.size()); ++k) r[inner_->base + uint32_t(k)] = Float(in.levels.inner[k]);
+    setInt(r, primitiveId_, Int(int32_t(in.primitiveId)));
+    setInt(r, patchVertices_, Int(int32_t(in.controlPoints.size())));
+    execute(s_.exe, r, s_.slots.data(), in.active);
+    if (position_)
+      for (int i = 0; i < 4; ++i) out.position[i] = r[position_->base + uint32_t(i)];
+    out.pointSize = pointSize_ ? r[pointSize_->base] : Float(1.0f);
+    if (clip_)
+      for (size_t i = 0; i < clip_->kinds.size() && i < kMaxClipDistances; ++i) out.clipDistance[i] = r[clip_->base + i];
+    for (const Link& l : s_.outputs) out.varyings[l.slot] = fromRegister(r[l.reg], l.kind);
+  }
+  TessLayout layout() const override { return s_.exe.tessLayout; }
+
+ private:
+  const StageState& s_;
+  const InterfaceVar *position_, *pointSize_, *clip_, *tessCoord_, *outer_, *inner_, *primitiveId_, *patchVertices_;
+};
+
+// Producer output matching a consumer input: by name, else by location.
+const InterfaceVar* matchOutput(const std::vector<InterfaceVar>& outputs, const InterfaceVar& in, bool arrayed, bool patch) {
+  const InterfaceVar* byLocation = nullptr;
+  for (const InterfaceVar& o : outputs) {
+    if (o.builtin != Builtin::None || (o.vertices > 0) != arrayed || o.patch != patch) continue;
+    if (o.name == in.name) return &o;
+    if (in.location >= 0 && o.location == in.location) byLocation = &o;
+  }
+  return byLocation;
+}
+
 int compatibilityAttribute(const std::string& name) {
   if (name == "gl_Vertex") return 0;
   if (name == "gl_Normal") return 2;
@@ -198,9 +429,23 @@ struct Program::Impl {
   SlotBinding units[kMaxTextureUnits];
   // Per stage and slot: a texture bound straight to the sampler by name.
   std::vector<std::optional<SlotBinding>> namedVs, namedFs;
+  // Tessellation and geometry stages (absent ones keep an empty Executable).
+  StageState tcs, tes, gs;
+  std::unique_ptr<GlslTessControlShader> tessControlShader;
+  std::unique_ptr<GlslTessEvaluationShader> tessEvaluationShader;
+  std::unique_ptr<GlslGeometryShader> geometryShader;
+  std::vector<std::optional<SlotBinding>> namedTcs, namedTes, namedGs;
+  StageState* lastGeometry = &vs;  // the stage whose outputs the fragment shader reads
+
+  std::array<StageState*, 5> stages() { return {&vs, &fs, &tcs, &tes, &gs}; }
+  StageState& stage(Stage s) { return *stages()[size_t(s)]; }
+  std::string linkPerVertex(StageState& producer, bool producerArrayed, StageState& consumer, const char* consumerName,
+                            int& slots);
+  std::string linkGeometryStages();
 
   void resolveSlots() {
-    for (auto [stage, named] : {std::pair{&vs, &namedVs}, std::pair{&fs, &namedFs}}) {
+    for (auto [stage, named] : {std::pair{&vs, &namedVs}, std::pair{&fs, &namedFs}, std::pair{&tcs, &namedTcs},
+                                std::pair{&tes, &namedTes}, std::pair{&gs, &namedGs}}) {
       stage->slots.resize(stage->exe.samplers.size());
       for (size_t i = 0; i < stage->slots.size(); ++i) {
         const int unit = stage->exe.samplers[i].unit;
@@ -250,7 +495,7 @@ std::string Program::Impl::link(const CompileOptions& options) {
   for (const InterfaceVar& in : fs.exe.inputs) {
     if (in.builtin != Builtin::None) continue;
     const InterfaceVar* out = nullptr;
-    for (const InterfaceVar& o : vs.exe.outputs)
+    for (const InterfaceVar& o : lastGeometry->exe.outputs)
       if (o.builtin == Builtin::None && o.name == in.name) out = &o;
     if (!out) return "link: fragment shader input '" + in.name + "' is not written by the vertex shader";
     if (out->kinds.size() != in.kinds.size()) return "link: varying '" + in.name + "' has different types in the two stages";
@@ -258,7 +503,7 @@ std::string Program::Impl::link(const CompileOptions& options) {
       if (slot >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
       const bool integer = in.kinds[k] != ScalarKind::Float;
       program.interpolation[slot] = integer ? Interpolation::Flat : in.interpolation;
-      vs.outputs.push_back(Link{Reg(out->base + k), slot, out->kinds[k]});
+      lastGeometry->outputs.push_back(Link{Reg(out->base + k), slot, out->kinds[k]});
       fs.inputs.push_back(Link{Reg(in.base + k), slot, in.kinds[k]});
       ++slot;
     }
@@ -298,6 +543,176 @@ std::string Program::Impl::link(const CompileOptions& options) {
   program.colorOutputCount = std::max(colorCount, 1);
   program.mayDiscard = fs.exe.usesDiscard;
   return {};
+}
+
+// Per-vertex inputs of a tessellation or geometry stage from the previous stage's outputs
+// (per-vertex arrays when producerArrayed: a tessellation control shader's), varying slots
+// counted from 0; `slots` grows to the count used.
+std::string Program::Impl::linkPerVertex(StageState& producer, bool producerArrayed, StageState& consumer,
+                                         const char* consumerName, int& slots) {
+  int slot = 0;
+  for (const InterfaceVar& in : consumer.exe.inputs) {
+    if (in.vertices == 0 || in.patch) continue;
+    const int n = int(in.kinds.size());
+    switch (in.builtin) {
+      case Builtin::None: break;
+      case Builtin::Position:
+        for (int c = 0; c < 4 && c < n; ++c)
+          consumer.vertexInputs.push_back(VertexLink{Reg(in.base + c), in.stride, in.vertices, positionSource(c), in.kinds[size_t(c)]});
+        continue;
+      case Builtin::PointSize:
+        consumer.vertexInputs.push_back(VertexLink{in.base, in.stride, in.vertices, kSourcePointSize, ScalarKind::Float});
+        continue;
+      case Builtin::ClipDistance:
+        for (int c = 0; c < n && c < kMaxClipDistances; ++c)
+          consumer.vertexInputs.push_back(VertexLink{Reg(in.base + c), in.stride, in.vertices, clipSource(c), ScalarKind::Float});
+        continue;
+      default: continue;
+    }
+    const InterfaceVar* out = matchOutput(producer.exe.outputs, in, producerArrayed, false);
+    if (!out) return std::string("link: ") + consumerName + " shader input '" + in.name + "' is not written by the previous stage";
+    if (out->kinds.size() != in.kinds.size()) return "link: varying '" + in.name + "' has different types in two stages";
+    for (size_t k = 0; k < in.kinds.size(); ++k) {
+      if (slot >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
+      consumer.vertexInputs.push_back(VertexLink{Reg(in.base + k), in.stride, in.vertices, slot, in.kinds[k]});
+      if (producerArrayed)
+        producer.vertexOutputs.push_back(VertexLink{Reg(out->base + k), out->stride, out->vertices, slot, out->kinds[k]});
+      else
+        producer.outputs.push_back(Link{Reg(out->base + k), slot, out->kinds[k]});
+      ++slot;
+    }
+  }
+  slots = std::max(slots, slot);
+  return {};
+}
+
+// vertex -> [tessellation control -> tessellation evaluation] -> [geometry]; the fragment
+// interface is link()'s, from lastGeometry.
+std::string Program::Impl::linkGeometryStages() {
+  int slots = 0;
+  const bool tessellation = !tes.exe.blocks.empty(), hasTcs = !tcs.exe.blocks.empty(), hasGs = !gs.exe.blocks.empty();
+  StageState* previous = &vs;
+  bool previousArrayed = false;
+  if (hasTcs) {
+    if (std::string e = linkPerVertex(vs, false, tcs, "tessellation control", slots); !e.empty()) return e;
+    // The control points' built-in outputs (gl_out[].gl_Position, ...).
+    for (const InterfaceVar& o : tcs.exe.outputs) {
+      if (o.vertices == 0) continue;
+      if (o.builtin == Builtin::Position)
+        for (int c = 0; c < 4 && c < int(o.kinds.size()); ++c)
+          tcs.vertexOutputs.push_back(VertexLink{Reg(o.base + c), o.stride, o.vertices, positionSource(c), ScalarKind::Float});
+      if (o.builtin == Builtin::PointSize)
+        tcs.vertexOutputs.push_back(VertexLink{o.base, o.stride, o.vertices, kSourcePointSize, ScalarKind::Float});
+      if (o.builtin == Builtin::ClipDistance)
+        for (int c = 0; c < int(o.kinds.size()) && c < kMaxClipDistances; ++c)
+          tcs.vertexOutputs.push_back(VertexLink{Reg(o.base + c), o.stride, o.vertices, clipSource(c), ScalarKind::Float});
+    }
+    previous = &tcs;
+    previousArrayed = true;
+  }
+  if (tessellation) {
+    if (std::string e = linkPerVertex(*previous, previousArrayed, tes, "tessellation evaluation", slots); !e.empty()) return e;
+    int patchSlot = 0;
+    for (const InterfaceVar& in : tes.exe.inputs) {
+      if (!in.patch || in.builtin != Builtin::None) continue;
+      const InterfaceVar* out = hasTcs ? matchOutput(tcs.exe.outputs, in, false, true) : nullptr;
+      if (!out) return "link: tessellation evaluation shader patch input '" + in.name + "' is not written by a tessellation control shader";
+      if (out->kinds.size() != in.kinds.size()) return "link: patch varying '" + in.name + "' has different types in two stages";
+      for (size_t k = 0; k < in.kinds.size(); ++k) {
+        if (patchSlot >= kMaxPatchVaryings) return "link: more than " + std::to_string(kMaxPatchVaryings) + " patch varying components";
+        tes.patchInputs.push_back(Link{Reg(in.base + k), patchSlot, in.kinds[k]});
+        tcs.patchOutputs.push_back(Link{Reg(out->base + k), patchSlot, out->kinds[k]});
+        ++patchSlot;
+      }
+    }
+    previous = &tes;
+    previousArrayed = false;
+  }
+  if (hasGs) {
+    if (std::string e = linkPerVertex(*previous, previousArrayed, gs, "geometry", slots); !e.empty()) return e;
+    previous = &gs;
+  }
+  lastGeometry = previous;
+  program.varyingCount = std::max(program.varyingCount, slots);
+  return {};
+}
+
+CompileResult Program::compile(const ShaderStages& stages, const CompileOptions& options) {
+  CompileResult result;
+  // Indexed like Stage.
+  const ShaderSource* sources[kStageCount] = {&stages.vertex, &stages.fragment, &stages.tessControl, &stages.tessEvaluation,
+                                              &stages.geometry};
+  static constexpr const char* kNames[kStageCount] = {"vertex", "fragment", "tessellation control", "tessellation evaluation",
+                                                      "geometry"};
+  std::string_view glsl[kStageCount];
+  std::vector<uint32_t> spirv[kStageCount];
+  bool present[kStageCount];
+  for (int s = 0; s < kStageCount; ++s) {
+    glsl[s] = sources[s]->glsl;
+    spirv[s].assign(sources[s]->spirv.begin(), sources[s]->spirv.end());
+    present[s] = !glsl[s].empty() || !spirv[s].empty();
+  }
+  if (!present[0] || !present[1]) {
+    result.log = "link: a program needs a vertex and a fragment shader\n";
+    return result;
+  }
+  if (present[2] && !present[3]) {
+    result.log = "link: a tessellation control shader needs a tessellation evaluation shader\n";
+    return result;
+  }
+  StagesResult compiled = compileStagesToSpirv(glsl, spirv);
+  result.log = compiled.log;
+  if (!compiled.ok) return result;
+  auto impl = std::make_unique<Impl>();
+  for (int s = 0; s < kStageCount; ++s) {
+    if (!present[s]) continue;
+    StageState& stage = impl->stage(Stage(s));
+    const std::string error = translateSpirv(compiled.spirv[s], stage.exe);
+    if (!error.empty()) {
+      result.log += std::string(kNames[s]) + " shader: not supported by glint: " + error + "\n";
+      return result;
+    }
+    stage.exe.disassembly = disassemble(compiled.spirv[s]);
+  }
+  if (present[3] && !impl->tes.exe.hasTessDomain) {
+    result.log += "tessellation evaluation shader: no input primitive (triangles, quads or isolines) declared\n";
+    return result;
+  }
+  impl->program.attributeMask = 0;
+  std::string error = impl->linkGeometryStages();
+  if (error.empty()) {
+    const int chained = impl->program.varyingCount;
+    error = impl->link(options);
+    impl->program.varyingCount = std::max(impl->program.varyingCount, chained);
+  }
+  if (!error.empty()) {
+    result.log += error + "\n";
+    return result;
+  }
+  impl->namedVs.resize(impl->vs.exe.samplers.size());
+  impl->namedFs.resize(impl->fs.exe.samplers.size());
+  impl->namedTcs.resize(impl->tcs.exe.samplers.size());
+  impl->namedTes.resize(impl->tes.exe.samplers.size());
+  impl->namedGs.resize(impl->gs.exe.samplers.size());
+  impl->resolveSlots();
+  impl->vertexShader = std::make_unique<GlslVertexShader>(impl->vs);
+  impl->fragmentShader = std::make_unique<GlslFragmentShader>(impl->fs);
+  impl->program.vertex = impl->vertexShader.get();
+  impl->program.fragment = impl->fragmentShader.get();
+  if (present[2]) {
+    impl->tessControlShader = std::make_unique<GlslTessControlShader>(impl->tcs);
+    impl->program.tessControl = impl->tessControlShader.get();
+  }
+  if (present[3]) {
+    impl->tessEvaluationShader = std::make_unique<GlslTessEvaluationShader>(impl->tes);
+    impl->program.tessEvaluation = impl->tessEvaluationShader.get();
+  }
+  if (present[4]) {
+    impl->geometryShader = std::make_unique<GlslGeometryShader>(impl->gs);
+    impl->program.geometry = impl->geometryShader.get();
+  }
+  result.program.reset(new Program(std::move(impl)));
+  return result;
 }
 
 CompileResult Program::compile(std::string_view vertexSource, std::string_view fragmentSource, const CompileOptions& options) {
@@ -385,7 +800,7 @@ std::vector<size_t> samplerSlots(const Executable& x, std::string_view name) {
 
 bool Program::setUniform(std::string_view name, std::span<const float> values) {
   bool found = false;
-  for (StageState* s : {&impl_->vs, &impl_->fs}) {
+  for (StageState* s : impl_->stages()) {
     if (writeUniform(s->exe, name, values.size(), [&](size_t k, ScalarKind kind) { return fromFloat(values[k], kind); })) {
       ++s->version;
       found = true;
@@ -396,7 +811,7 @@ bool Program::setUniform(std::string_view name, std::span<const float> values) {
 
 bool Program::setUniform(std::string_view name, std::span<const int32_t> values) {
   bool found = false;
-  for (StageState* s : {&impl_->vs, &impl_->fs}) {
+  for (StageState* s : impl_->stages()) {
     // Sampler uniforms hold texture units; an array's elements follow its first.
     const std::vector<size_t> slots = samplerSlots(s->exe, name);
     if (!slots.empty()) {
@@ -418,7 +833,7 @@ bool Program::setUniform(std::string_view name, std::span<const int32_t> values)
 bool Program::setUniform(std::string_view name, const Mat4& m) { return setUniform(name, std::span<const float>(m.data(), 16)); }
 
 bool Program::hasUniform(std::string_view name) const {
-  for (const StageState* s : {&impl_->vs, &impl_->fs}) {
+  for (const StageState* s : impl_->stages()) {
     if (!samplerSlots(s->exe, name).empty()) return true;
     auto [base, index] = splitIndex(name);
     for (const UniformVar& u : s->exe.uniforms)
@@ -436,7 +851,9 @@ bool Program::bindTexture(int unit, const Texture* texture, const SamplerState& 
 
 bool Program::bindTexture(std::string_view samplerName, const Texture* texture, const SamplerState& sampler) {
   bool found = false;
-  for (auto [s, named] : {std::pair{&impl_->vs, &impl_->namedVs}, std::pair{&impl_->fs, &impl_->namedFs}})
+  for (auto [s, named] : {std::pair{&impl_->vs, &impl_->namedVs}, std::pair{&impl_->fs, &impl_->namedFs},
+                          std::pair{&impl_->tcs, &impl_->namedTcs}, std::pair{&impl_->tes, &impl_->namedTes},
+                          std::pair{&impl_->gs, &impl_->namedGs}})
     for (size_t slot : samplerSlots(s->exe, samplerName)) {
       (*named)[slot] = SlotBinding{texture, sampler};
       found = true;
@@ -458,11 +875,11 @@ int Program::fragDataLocation(std::string_view name) const {
 }
 
 std::string Program::disassembly(Stage stage) const {
-  return stage == Stage::Vertex ? impl_->vs.exe.disassembly : impl_->fs.exe.disassembly;
+  return impl_->stage(stage).exe.disassembly;
 }
 
 size_t Program::instructionCount(Stage stage) const {
-  return stage == Stage::Vertex ? impl_->vs.exe.code.size() : impl_->fs.exe.code.size();
+  return impl_->stage(stage).exe.code.size();
 }
 
 }  // namespace glint::glsl

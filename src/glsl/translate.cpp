@@ -41,6 +41,7 @@ struct Decorations {
   Builtin builtin = Builtin::None;
   int location = -1, binding = -1;
   bool flat = false, noPerspective = false, block = false;
+  bool patch = false;
 };
 
 struct Val {
@@ -84,6 +85,11 @@ Builtin builtinFromSpirv(uint32_t b) {
     case spv::BuiltInPrimitiveId: return Builtin::PrimitiveId;
     case spv::BuiltInFragDepth: return Builtin::FragDepth;
     case spv::BuiltInHelperInvocation: return Builtin::HelperInvocation;
+    case spv::BuiltInInvocationId: return Builtin::InvocationId;
+    case spv::BuiltInTessCoord: return Builtin::TessCoord;
+    case spv::BuiltInTessLevelOuter: return Builtin::TessLevelOuter;
+    case spv::BuiltInTessLevelInner: return Builtin::TessLevelInner;
+    case spv::BuiltInPatchVertices: return Builtin::PatchVertices;
     default: return Builtin::None;  // e.g. CullDistance: accepted, ignored
   }
 }
@@ -221,8 +227,10 @@ class Translator {
           if (entryPoint_ != 0) fail("more than one entry point");
           entryPoint_ = in[2];
           model_ = spv::ExecutionModel(in[1]);
-          if (model_ != spv::ExecutionModelVertex && model_ != spv::ExecutionModelFragment) fail("shader stages other than vertex and fragment");
+          if (model_ != spv::ExecutionModelVertex && model_ != spv::ExecutionModelFragment && !isArrayedStage(model_))
+            fail("shader stages other than vertex, tessellation, geometry and fragment");
           break;
+        case spv::OpExecutionMode: executionMode(in); break;
         case spv::OpName: names_[in[1]] = literalString(&in.w[2], in.n - 2); break;
         case spv::OpMemberName: memberNames_[{in[1], in[2]}] = literalString(&in.w[3], in.n - 3); break;
         case spv::OpDecorate: decorate(decorations_[in[1]], in, 2); break;
@@ -250,6 +258,7 @@ class Translator {
       case spv::DecorationFlat: d.flat = true; break;
       case spv::DecorationNoPerspective: d.noPerspective = true; break;
       case spv::DecorationBlock: case spv::DecorationBufferBlock: d.block = true; break;
+      case spv::DecorationPatch: d.patch = true; break;
       default: break;
     }
   }
@@ -421,9 +430,15 @@ class Translator {
       enumerateUniforms(v.type, prefix, offset);
     } else if (storage == spv::StorageClassInput) {
       v.readOnly = true;
-      defineInterface(id, name, v, x_.inputs);
+      if (isPerVertexArray(id, storage, v.type))
+        definePerVertexInterface(id, name, v, x_.inputs);
+      else
+        defineInterface(id, name, v, x_.inputs);
     } else {
-      if (storage == spv::StorageClassOutput) defineInterface(id, name, v, x_.outputs);
+      if (storage == spv::StorageClassOutput && isPerVertexArray(id, storage, v.type))
+        definePerVertexInterface(id, name, v, x_.outputs);
+      else if (storage == spv::StorageClassOutput)
+        defineInterface(id, name, v, x_.outputs);
       x_.clearRanges.push_back({v.base, v.base + v.size});
       if (in.n > 4) initialize(v.base, in[4]);
     }
@@ -449,6 +464,7 @@ class Translator {
         auto it = memberNames_.find({v.type, m});
         iv.name = blockName + "." + (it != memberNames_.end() ? it->second : std::to_string(m));
         iv.builtin = md.builtin;
+        iv.patch = d.patch || md.patch;
         iv.location = md.location;
         iv.interpolation = md.flat || d.flat ? Interpolation::Flat
                            : md.noPerspective || d.noPerspective ? Interpolation::NoPerspective
@@ -463,6 +479,7 @@ class Translator {
     InterfaceVar iv;
     iv.name = name;
     iv.builtin = d.builtin;
+    iv.patch = d.patch;
     if (iv.builtin == Builtin::None && name == "gl_FragColor") iv.builtin = Builtin::FragColor;
     if (iv.builtin == Builtin::None && name == "gl_FragData") iv.builtin = Builtin::FragData;
     iv.location = d.location;
@@ -471,6 +488,98 @@ class Translator {
     kindsOf(v.type, iv.kinds);
     if (ty.op == spv::OpTypeMatrix) iv.columns = int(ty.count);
     if (ty.op == spv::OpTypeArray) iv.columns = int(ty.count * (type(ty.elem).op == spv::OpTypeMatrix ? type(ty.elem).count : 1));
+    list.push_back(std::move(iv));
+  }
+
+  // ---- tessellation and geometry stages -----------------------------------------------------------
+  static bool isArrayedStage(spv::ExecutionModel m) {
+    return m == spv::ExecutionModelTessellationControl || m == spv::ExecutionModelTessellationEvaluation ||
+           m == spv::ExecutionModelGeometry;
+  }
+
+  void executionMode(const Inst& in) {
+    if (in[1] != entryPoint_) return;
+    switch (spv::ExecutionMode(in[2])) {
+      case spv::ExecutionModeTriangles:
+        // Geometry input `triangles` and tessellation domain `triangles` share the mode.
+        x_.geometryInput = Primitive::Triangles;
+        x_.tessLayout.domain = TessDomain::Triangles;
+        x_.hasTessDomain = true;
+        break;
+      case spv::ExecutionModeQuads:
+        x_.tessLayout.domain = TessDomain::Quads;
+        x_.hasTessDomain = true;
+        break;
+      case spv::ExecutionModeIsolines:
+        x_.tessLayout.domain = TessDomain::Isolines;
+        x_.hasTessDomain = true;
+        break;
+      case spv::ExecutionModeSpacingEqual: x_.tessLayout.spacing = TessSpacing::Equal; break;
+      case spv::ExecutionModeSpacingFractionalEven: x_.tessLayout.spacing = TessSpacing::FractionalEven; break;
+      case spv::ExecutionModeSpacingFractionalOdd: x_.tessLayout.spacing = TessSpacing::FractionalOdd; break;
+      case spv::ExecutionModeVertexOrderCw: x_.tessLayout.clockwise = true; break;
+      case spv::ExecutionModeVertexOrderCcw: x_.tessLayout.clockwise = false; break;
+      case spv::ExecutionModePointMode: x_.tessLayout.pointMode = true; break;
+      case spv::ExecutionModeOutputVertices: x_.outputVertices = int(in[3]); break;
+      case spv::ExecutionModeInvocations: x_.invocations = int(in[3]); break;
+      case spv::ExecutionModeInputPoints: x_.geometryInput = Primitive::Points; break;
+      case spv::ExecutionModeInputLines: x_.geometryInput = Primitive::Lines; break;
+      case spv::ExecutionModeInputLinesAdjacency: case spv::ExecutionModeInputTrianglesAdjacency:
+        fail("geometry shader inputs with adjacency");
+      case spv::ExecutionModeOutputPoints: x_.geometryOutput = Primitive::Points; break;
+      case spv::ExecutionModeOutputLineStrip: x_.geometryOutput = Primitive::LineStrip; break;
+      case spv::ExecutionModeOutputTriangleStrip: x_.geometryOutput = Primitive::TriangleStrip; break;
+      default: break;
+    }
+  }
+
+  // gl_in[], a tessellation control shader's per-vertex outputs, and the user arrays beside them:
+  // arrays over the patch's or primitive's vertices (section 11.1.2.1 / 11.3.4.4).
+  bool isPerVertexArray(uint32_t id, spv::StorageClass storage, uint32_t t) {
+    if (!isArrayedStage(model_)) return false;
+    if (storage == spv::StorageClassOutput && model_ != spv::ExecutionModelTessellationControl) return false;
+    const Decorations& d = decorations_[id];
+    return !d.patch && d.builtin == Builtin::None && type(t).op == spv::OpTypeArray;
+  }
+
+  void definePerVertexInterface(uint32_t id, const std::string& name, const Var& v, std::vector<InterfaceVar>& list) {
+    const Type& array = type(v.type);
+    const uint32_t elem = array.elem;
+    const Type& et = type(elem);
+    const Decorations& d = decorations_[id];
+    auto interpolationOf = [](const Decorations& a, const Decorations& b) {
+      return a.flat || b.flat ? Interpolation::Flat : a.noPerspective || b.noPerspective ? Interpolation::NoPerspective : Interpolation::Smooth;
+    };
+    bool memberBuiltins = false;
+    if (et.op == spv::OpTypeStruct)
+      for (uint32_t m = 0; m < et.members.size(); ++m) memberBuiltins |= memberDecorations_[{elem, m}].builtin != Builtin::None;
+    if (et.op == spv::OpTypeStruct && (decorations_[elem].block || memberBuiltins)) {
+      const std::string blockName = names_.count(elem) ? names_[elem] : name;
+      for (uint32_t m = 0; m < et.members.size(); ++m) {
+        const Decorations& md = memberDecorations_[{elem, m}];
+        auto it = memberNames_.find({elem, m});
+        if (md.builtin == Builtin::None && it != memberNames_.end() && it->second.rfind("gl_", 0) == 0) continue;
+        InterfaceVar iv;
+        iv.name = blockName + "." + (it != memberNames_.end() ? it->second : std::to_string(m));
+        iv.builtin = md.builtin;
+        iv.location = md.location;
+        iv.interpolation = interpolationOf(md, d);
+        iv.base = v.base + memberOffset(elem, m);
+        kindsOf(et.members[m], iv.kinds);
+        iv.vertices = int(array.count);
+        iv.stride = sizeOf(elem);
+        list.push_back(std::move(iv));
+      }
+      return;
+    }
+    InterfaceVar iv;
+    iv.name = name;
+    iv.location = d.location;
+    iv.interpolation = interpolationOf(d, d);
+    iv.base = v.base;
+    kindsOf(elem, iv.kinds);
+    iv.vertices = int(array.count);
+    iv.stride = sizeOf(elem);
     list.push_back(std::move(iv));
   }
 
@@ -978,6 +1087,14 @@ class Translator {
         if (in[3] != glslSet_) fail("extended instruction from an unknown set");
         extended(in);
         return;
+      case spv::OpEmitVertex: x_.code.push_back(Instr{Op::EmitVertex, kNoReg, kNoReg, kNoReg, kNoReg}); return;
+      case spv::OpEndPrimitive: x_.code.push_back(Instr{Op::EndPrimitive, kNoReg, kNoReg, kNoReg, kNoReg}); return;
+      case spv::OpControlBarrier:
+        // barrier() in a tessellation control shader; elsewhere (compute) glint has nothing to sync.
+        if (model_ == spv::ExecutionModelTessellationControl) x_.code.push_back(Instr{Op::Barrier, kNoReg, kNoReg, kNoReg, kNoReg});
+        return;
+      case spv::OpMemoryBarrier: return;
+      case spv::OpEmitStreamVertex: case spv::OpEndStreamPrimitive: fail("geometry shader streams");
       case spv::OpFunctionCall: fail("function calls (recursion?) left after inlining");
       case spv::OpDemoteToHelperInvocation: fail("demote");
       default: fail("SPIR-V instruction " + std::to_string(int(in.op)));

@@ -249,11 +249,10 @@ TEST(Tessellator, TrianglesTileTheDomainWithTheRequestedWinding) {
             double total = 0.0;
             for (size_t t = 0; t < p.indices.size(); t += 3) {
               const double area = signedArea(p, t);
-              if (spacing == TessSpacing::Equal) ASSERT_NE(area, 0.0) << "triangle " << t / 3;
-              if (cw)
-                ASSERT_LE(area, 0.0) << "triangle " << t / 3;
-              else
-                ASSERT_GE(area, 0.0) << "triangle " << t / 3;
+              if (spacing == TessSpacing::Equal) {
+                ASSERT_NE(area, 0.0) << "triangle " << t / 3;
+              }
+              ASSERT_GE(cw ? -area : area, 0.0) << "triangle " << t / 3;
               total += std::fabs(area);
             }
             EXPECT_NEAR(total, domain == TessDomain::Triangles ? 0.5 : 1.0, 1e-5)
@@ -262,7 +261,9 @@ TEST(Tessellator, TrianglesTileTheDomainWithTheRequestedWinding) {
               ASSERT_GE(v.x, 0.0f);
               ASSERT_GE(v.y, 0.0f);
               ASSERT_GE(v.z, 0.0f);
-              if (domain == TessDomain::Triangles) ASSERT_EQ(v.x + v.y + v.z, 1.0f);
+              if (domain == TessDomain::Triangles) {
+                ASSERT_EQ(v.x + v.y + v.z, 1.0f);
+              }
             }
           }
 }
