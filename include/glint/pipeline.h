@@ -1,7 +1,8 @@
 // The programmable pipeline's public interface: what a draw call consists of (vertex input,
 // shaders, render state, target) and the Device that executes draws.
 //
-//   vertex fetch -> vertex shader -> [geometry shader] -> primitive assembly -> clip -> divide
+//   vertex fetch -> vertex shader -> [tessellation control -> tessellator -> tessellation
+//   evaluation] -> [geometry shader] -> primitive assembly -> clip -> divide
 //   -> viewport -> cull -> setup -> bin into tiles -> rasterize -> fragment shader -> scissor
 //   -> alpha -> stencil -> depth -> blend -> logic op -> masks -> framebuffer
 //

@@ -362,6 +362,118 @@ TEST(GlslStages, TessellationDisplacementMatchesCppForEverySpacing) {
   }
 }
 
+// A triangle patch (gl_TessCoord.xyz barycentric), fractional_even, cw, drawn filled with
+// back faces culled: cw triangles facing away draw nothing; ccw ones the displaced surface.
+constexpr const char* kTriangleTes = R"(#version 400 core
+layout(triangles, fractional_even_spacing, WINDING) in;
+in vec2 vPos[];
+out vec3 tColor;
+void main() {
+  vec3 b = gl_TessCoord;
+  vec2 p = b.x * vPos[0] + b.y * vPos[1] + b.z * vPos[2];
+  float h = 27.0 * b.x * b.y * b.z;
+  p += vec2(0.2 * h, -0.1 * h);
+  gl_Position = vec4(p, 0.0, 1.0);
+  tColor = vec3(b.x, b.y, h);
+}
+)";
+
+struct CppTriangleDisplacement {
+  std::unique_ptr<VertexShader> vs = makeVertexShader([](const VertexInput& in, VertexOutput& out) {
+    out.position = in.attributes[0];
+    out.varyings[0] = in.attributes[0].x;
+    out.varyings[1] = in.attributes[0].y;
+  });
+  class Tes final : public TessEvaluationShader {
+   public:
+    explicit Tes(bool cw) {
+      layout_.domain = TessDomain::Triangles;
+      layout_.spacing = TessSpacing::FractionalEven;
+      layout_.clockwise = cw;
+    }
+    void run(const TessEvaluationInput& in, VertexOutput& out) const override {
+      auto cp = [&](int i, int c) { return Float(in.controlPoints[size_t(i)].varyings[c]); };
+      const Vec3v b = in.tessCoord;
+      Float p[2];
+      for (int c = 0; c < 2; ++c) p[c] = b.x * cp(0, c) + b.y * cp(1, c) + b.z * cp(2, c);
+      const Float h = Float(27.0f) * b.x * b.y * b.z;
+      out.position = Vec4v(p[0] + Float(0.2f) * h, p[1] + Float(-0.1f) * h, Float(0.0f), Float(1.0f));
+      out.varyings[0] = b.x;
+      out.varyings[1] = b.y;
+      out.varyings[2] = h;
+    }
+    TessLayout layout() const override { return layout_; }
+
+   private:
+    TessLayout layout_;
+  };
+  std::unique_ptr<FragmentShader> fs = makeFragmentShader([](const FragmentInput& in, FragmentOutput& out) {
+    out.color[0] = Vec4v(in.varyings[0], in.varyings[1], in.varyings[2], Float(1.0f));
+  });
+  Tes tes;
+  Program program;
+  explicit CppTriangleDisplacement(bool cw) : tes(cw) {
+    program.vertex = vs.get();
+    program.tessEvaluation = &tes;
+    program.fragment = fs.get();
+    program.varyingCount = 3;
+  }
+};
+
+TEST(GlslStages, TriangleTessellationMatchesCppAndWinds) {
+  RenderState state = defaultState();
+  state.raster.cull = CullMode::Back;
+  std::vector<float> tri;
+  auto add = [&](float x, float y) { tri.insert(tri.end(), {x, y, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f}); };
+  add(0.8f, -0.8f), add(-0.8f, 0.8f), add(-0.8f, -0.8f);  // u right, v up: ccw faces the front
+  for (bool cw : {false, true}) {
+    std::string tes = kTriangleTes;
+    tes.replace(tes.find("WINDING"), 7, cw ? "cw" : "ccw");
+    glsl::ShaderStages stages;
+    stages.vertex.glsl = kPatchVs;
+    stages.tessEvaluation.glsl = tes;
+    stages.fragment.glsl = kPatchFs;
+    auto glslProgram = compileOrFail(stages);
+    ASSERT_TRUE(glslProgram);
+    CppTriangleDisplacement cpp(cw);
+    Target a, b;
+    // Without a control shader: the draw's default levels.
+    auto draw = [&](Target& t, const Program& program) {
+      Device device(2);
+      ClearRequest clear;
+      clear.color = true;
+      clear.colorValue = Vec4(0.1f, 0.1f, 0.1f, 1.0f);
+      device.clear(*t.fb, clear);
+      VertexAttribute attribute;
+      attribute.data = tri.data();
+      attribute.sizeBytes = tri.size() * sizeof(float);
+      attribute.stride = 32;
+      DrawCall call;
+      call.primitive = Primitive::Patches;
+      call.attributes = std::span<const VertexAttribute>(&attribute, 1);
+      call.count = 3;
+      call.patchVertices = 3;
+      call.patchDefaultLevels.outer[0] = 3.3f;
+      call.patchDefaultLevels.outer[1] = 5.1f;
+      call.patchDefaultLevels.outer[2] = 2.0f;
+      call.patchDefaultLevels.inner[0] = 6.7f;
+      call.program = &program;
+      call.state = &state;
+      call.target = t.fb.get();
+      ASSERT_TRUE(device.draw(call));
+      device.flush();
+    };
+    draw(a, glslProgram->program());
+    draw(b, cpp.program);
+    const Difference d = compare(a, b);
+    EXPECT_EQ(d.worst, 0) << (cw ? "cw" : "ccw") << ": " << d.channels << " channels differ";
+    if (cw)
+      EXPECT_EQ(d.litPixels, 0);
+    else
+      EXPECT_GT(d.litPixels, 1500);
+  }
+}
+
 // ---- stage semantics --------------------------------------------------------------------------
 
 // After barrier() each invocation reads its neighbour's output; patch outputs written by one
