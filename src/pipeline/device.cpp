@@ -68,25 +68,57 @@ ChunkRule chunkRule(Primitive p) {
   }
 }
 
-uint32_t readIndex(const IndexInput& in, size_t i) {
-  const size_t bytes = in.type == IndexType::UInt8 ? 1 : in.type == IndexType::UInt16 ? 2 : 4;
-  // Robust access: indices past the end of the index data read as 0.
-  if (!in.data || (i + 1) * bytes > in.sizeBytes) return 0;
-  const auto* p = static_cast<const uint8_t*>(in.data) + i * bytes;
-  switch (in.type) {
-    case IndexType::UInt8: return *p;
-    case IndexType::UInt16: {
-      uint16_t v;
-      std::memcpy(&v, p, 2);
-      return v;
+// Element -> vertex id for elements [begin, begin + count) of typed index data, into slots;
+// restart indices become kRestartMarker. Returns whether any restart occurred; minId/maxId get
+// the range of the ids. Indices past the end of the data read as 0 (robust access).
+template <class T>
+bool readIndices(const IndexInput& in, size_t begin, uint32_t count, uint32_t* slots, uint32_t& minId,
+                 uint32_t& maxId) {
+  const size_t available = in.data ? in.sizeBytes / sizeof(T) : 0;
+  const size_t inBounds = begin >= available ? 0 : std::min<size_t>(count, available - begin);
+  const auto* src = static_cast<const uint8_t*>(in.data) + begin * sizeof(T);
+  uint32_t lo = minId, hi = maxId;
+  bool anyRestart = false;
+  if (!in.primitiveRestart && in.baseVertex == 0) {
+    // The common case: ids are the indices (the two largest 32-bit values name no vertex).
+    for (size_t i = 0; i < inBounds; ++i) {
+      T index;
+      std::memcpy(&index, src + i * sizeof(T), sizeof(T));
+      uint32_t id = uint32_t(index);
+      if constexpr (sizeof(T) == 4) id = std::min(id, kPastEndVertex);
+      slots[i] = id;
+      lo = std::min(lo, id);
+      hi = std::max(hi, id);
     }
-    case IndexType::UInt32: {
-      uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
+  } else {
+    for (size_t i = 0; i < inBounds; ++i) {
+      T index;
+      std::memcpy(&index, src + i * sizeof(T), sizeof(T));
+      if (in.primitiveRestart && uint32_t(index) == in.restartIndex) {
+        slots[i] = kRestartMarker;
+        anyRestart = true;
+        continue;
+      }
+      const uint32_t id = vertexIdOrPastEnd(int64_t(index) + in.baseVertex);
+      slots[i] = id;
+      lo = std::min(lo, id);
+      hi = std::max(hi, id);
     }
   }
-  return 0;
+  for (size_t i = inBounds; i < count; ++i) {
+    if (in.primitiveRestart && in.restartIndex == 0) {
+      slots[i] = kRestartMarker;
+      anyRestart = true;
+      continue;
+    }
+    const uint32_t id = vertexIdOrPastEnd(in.baseVertex);
+    slots[i] = id;
+    lo = std::min(lo, id);
+    hi = std::max(hi, id);
+  }
+  minId = lo;
+  maxId = hi;
+  return anyRestart;
 }
 
 }  // namespace
@@ -183,22 +215,19 @@ struct Device::Impl {
     c.slots.resize(count);
     uint32_t minId = 0xffffffffu, maxId = 0;
     bool anyRestart = false;
-    for (uint32_t i = 0; i < count; ++i) {
-      uint32_t id;
-      if (call.indices) {
-        uint32_t index = readIndex(*call.indices, begin + i);
-        if (call.indices->primitiveRestart && index == call.indices->restartIndex) {
-          c.slots[i] = kRestartMarker;
-          anyRestart = true;
-          continue;
-        }
-        id = vertexIdOrPastEnd(int64_t(index) + call.indices->baseVertex);
-      } else {
-        id = vertexIdOrPastEnd(int64_t(call.first) + begin + i);
+    if (call.indices) {
+      switch (call.indices->type) {
+        case IndexType::UInt8: anyRestart = readIndices<uint8_t>(*call.indices, begin, count, c.slots.data(), minId, maxId); break;
+        case IndexType::UInt16: anyRestart = readIndices<uint16_t>(*call.indices, begin, count, c.slots.data(), minId, maxId); break;
+        case IndexType::UInt32: anyRestart = readIndices<uint32_t>(*call.indices, begin, count, c.slots.data(), minId, maxId); break;
       }
-      c.slots[i] = id;
-      minId = std::min(minId, id);
-      maxId = std::max(maxId, id);
+    } else {
+      for (uint32_t i = 0; i < count; ++i) {
+        const uint32_t id = vertexIdOrPastEnd(int64_t(call.first) + begin + i);
+        c.slots[i] = id;
+        minId = std::min(minId, id);
+        maxId = std::max(maxId, id);
+      }
     }
     if (minId > maxId) return;
     const uint64_t span = uint64_t(maxId) - minId + 1;
@@ -216,7 +245,7 @@ struct Device::Impl {
         c.slots[i] = uint32_t(c.ids.size() - 1);
       }
     }
-    c.vertices.resize(c.ids.size());
+    c.vertices.resize(c.ids.size(), true);
     c.edgeFlags.resize(c.ids.size());
     using Clock = std::chrono::steady_clock;
     const Clock::time_point shadeStart = detailedStatistics ? Clock::now() : Clock::time_point{};
@@ -276,6 +305,18 @@ struct Device::Impl {
       const float* provoking = verts.vertex(p.provoking);
       ClippedPolygon poly;
       const uint32_t orCode = (c0 | c1 | c2) & planesMask;
+      if (!orCode && verts.hasWindow()) {
+        // Window coordinates from the vertex stage: no division per primitive vertex.
+        const WindowVertex w[3] = {verts.window(p.v[0]), verts.window(p.v[1]), verts.window(p.v[2])};
+        if (!windowValid(w[0]) || !windowValid(w[1]) || !windowValid(w[2])) return;
+        poly.count = 3;
+        for (int i = 0; i < 3; ++i) {
+          poly.v[i] = v[i];
+          poly.edgeVisible[i] = (edges >> i) & 1;
+        }
+        c.setup.polygon(poly, w, provoking, p.primitiveId);
+        return;
+      }
       if (orCode) {
         ++c.primitivesClipped;
         if (c.draw->observer) [[unlikely]]
@@ -430,6 +471,7 @@ struct Device::Impl {
     job.guardBand.y = band(vp.y, vp.height);
     job.clipPlanes.near = job.clipPlanes.far = !call.state->raster.depthClamp;
     job.clipPlanes.userMask = call.state->raster.clipDistanceMask;
+    job.viewport = &call.state->viewport;
     currentJob = &job;
 
     VertexLayout layout;

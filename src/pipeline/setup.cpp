@@ -61,6 +61,12 @@ void PrimitiveSetup::polygon(const ClippedPolygon& poly, const float* provoking,
   WindowVertex w[kMaxClippedVertices];
   for (int i = 0; i < n; ++i)
     if (!toWindow(poly.v[i], &w[i])) return;
+  polygon(poly, w, provoking, primitiveId);
+}
+
+void PrimitiveSetup::polygon(const ClippedPolygon& poly, const WindowVertex* w, const float* provoking,
+                             uint32_t primitiveId) {
+  const int n = poly.count;
 
   // Facing from the signed area of the whole polygon (section 3.5.1), in window coordinates.
   double area = 0.0;

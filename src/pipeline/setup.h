@@ -90,6 +90,9 @@ class PrimitiveSetup {
   // A polygon (triangle, or a clipped triangle with up to kMaxClippedVertices vertices), with the
   // provoking vertex for flat varyings.
   void polygon(const ClippedPolygon& poly, const float* provoking, uint32_t primitiveId);
+  // The same with the vertices' window coordinates already computed (all windowValid), as the
+  // vertex stage stores them.
+  void polygon(const ClippedPolygon& poly, const WindowVertex* window, const float* provoking, uint32_t primitiveId);
   // Returns the number of pixels the line advances along its major axis (for line stipple
   // continuing across the segments of a strip).
   float line(const float* a, const float* b, const float* provoking, uint32_t primitiveId, float stippleCarry,
@@ -100,9 +103,6 @@ class PrimitiveSetup {
   uint64_t culled = 0;
 
  private:
-  struct WindowVertex {
-    float x, y, z, invW;
-  };
   bool toWindow(const float* v, WindowVertex* out) const;
   void triangle(const float* const v[3], const WindowVertex w[3], const float* provoking, uint32_t primitiveId,
                 bool frontFacing, float depthOffset);

@@ -1,9 +1,13 @@
 // Post-vertex-shader vertices (AoS): what the vertex shader or the geometry shader produced,
-// consumed by primitive assembly, the clipper and triangle setup.
+// consumed by primitive assembly, the clipper and triangle setup. The vertex stage also stores
+// each vertex's window coordinates once, so setup does not divide per primitive vertex.
 //   [0..3] clip position, [4] point size, [5 .. 5+clipDistances) user clip distances, then varyings.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
+#include <memory>
 #include <vector>
 
 #include "glint/pipeline.h"
@@ -53,7 +57,42 @@ struct ClipPlanesInUse {
 uint32_t computeClipCode(const float* v, const VertexLayout& layout, const GuardBand& band,
                          const ClipPlanesInUse& planes);
 
-// A growable array of shaded vertices with their clip codes.
+// A vertex after the perspective division and viewport transform (GL 1.5 section 2.11.1).
+// invW = NaN marks a vertex that must not reach the rasterizer: w <= 0, or non-finite or
+// far-out window coordinates (see windowValid).
+struct WindowVertex {
+  float x, y, z, invW;
+};
+
+inline bool windowValid(const WindowVertex& w) { return w.invW == w.invW; }
+
+// Storage that grows without value-initialising what it adds: every element is written by
+// its producer before it is read.
+template <class T>
+class GrowBuffer {
+ public:
+  void resize(size_t n) {
+    if (n > capacity_) {
+      size_t capacity = std::max(n, capacity_ * 2);
+      auto grown = std::make_unique_for_overwrite<T[]>(capacity);
+      if (size_) std::memcpy(grown.get(), data_.get(), size_ * sizeof(T));
+      data_ = std::move(grown);
+      capacity_ = capacity;
+    }
+    size_ = n;
+  }
+  void clear() { size_ = 0; }
+  size_t size() const { return size_; }
+  T* data() { return data_.get(); }
+  const T* data() const { return data_.get(); }
+
+ private:
+  std::unique_ptr<T[]> data_;
+  size_t size_ = 0, capacity_ = 0;
+};
+
+// A growable array of shaded vertices with their clip codes and, when the vertex stage
+// computed them (hasWindow()), their window coordinates.
 class ShadedVertices {
  public:
   void reset(const VertexLayout& layout, size_t reserve = 0) {
@@ -61,30 +100,44 @@ class ShadedVertices {
     stride_ = layout.stride();
     data_.clear();
     codes_.clear();
-    data_.reserve(reserve * size_t(stride_));
-    codes_.reserve(reserve);
+    window_.clear();
+    hasWindow_ = false;
+    (void)reserve;
   }
   const VertexLayout& layout() const { return layout_; }
   size_t size() const { return codes_.size(); }
-  void resize(size_t n) {
+  // Grows to n vertices; the new ones hold garbage until written. withWindow: keep window
+  // coordinates too.
+  void resize(size_t n, bool withWindow = false) {
     data_.resize(n * size_t(stride_));
     codes_.resize(n);
+    hasWindow_ = withWindow;
+    if (withWindow) window_.resize(n);
   }
+  bool hasWindow() const { return hasWindow_; }
   float* vertex(size_t i) { return data_.data() + i * size_t(stride_); }
   const float* vertex(size_t i) const { return data_.data() + i * size_t(stride_); }
-  uint32_t& code(size_t i) { return codes_[i]; }
-  uint32_t code(size_t i) const { return codes_[i]; }
+  uint32_t& code(size_t i) { return codes_.data()[i]; }
+  uint32_t code(size_t i) const { return codes_.data()[i]; }
+  WindowVertex* window() { return window_.data(); }
+  const WindowVertex& window(size_t i) const { return window_.data()[i]; }
   size_t append() {
+    const size_t slot = codes_.size();
     data_.resize(data_.size() + size_t(stride_));
-    codes_.push_back(0);
-    return codes_.size() - 1;
+    std::fill_n(vertex(slot), stride_, 0.0f);
+    codes_.resize(slot + 1);
+    codes_.data()[slot] = 0;
+    hasWindow_ = false;
+    return slot;
   }
 
  private:
   VertexLayout layout_;
   int stride_ = 5;
-  std::vector<float> data_;
-  std::vector<uint32_t> codes_;
+  bool hasWindow_ = false;
+  GrowBuffer<float> data_;
+  GrowBuffer<uint32_t> codes_;
+  GrowBuffer<WindowVertex> window_;
 };
 
 }  // namespace glint::pipeline

@@ -1,6 +1,8 @@
 // Vertex fetch and shading (see vertex_processing.h).
 #include "pipeline/vertex_processing.h"
 
+#include "pipeline/setup.h"
+
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -234,6 +236,31 @@ simd::Int blockClipCodes(const VertexOutput& v, const VertexLayout& layout, cons
   return code;
 }
 
+// The perspective division and viewport transform of a block (GL 1.5 section 2.11.1), the same
+// float operations in the same order as PrimitiveSetup's scalar path. Lanes that must not be
+// rasterized (w <= 0, non-finite or beyond twice the guard band) get invW = NaN.
+void blockWindow(const VertexOutput& v, const Viewport& vp, int lanes, WindowVertex* dst) {
+  using simd::Float;
+  const Float w = v.position.w;
+  const Float invW = Float(1.0f) / w;
+  const Float nx = v.position.x * invW, ny = v.position.y * invW, nz = v.position.z * invW;
+  const Float half(0.5f), one(1.0f);
+  const Float x = Float(vp.x) + (nx + one) * half * Float(vp.width);
+  const Float y = Float(vp.y) + (ny + one) * half * Float(vp.height);
+  const Float z = Float(vp.nearDepth) + (nz + one) * half * Float(vp.farDepth - vp.nearDepth);
+  const Float limit(2.0f * kGuardBandPixels);
+  const simd::Mask valid = simd::greaterThan(w, Float(0.0f)) & simd::lessEqual(simd::abs(x), limit) &
+                           simd::lessEqual(simd::abs(y), limit) &
+                           simd::lessEqual(simd::abs(z), Float(std::numeric_limits<float>::max()));
+  const Float marked = simd::select(valid, invW, Float(std::numeric_limits<float>::quiet_NaN()));
+  alignas(32) float sx[simd::kLanes], sy[simd::kLanes], sz[simd::kLanes], sw[simd::kLanes];
+  x.store(sx);
+  y.store(sy);
+  z.store(sz);
+  marked.store(sw);
+  for (int lane = 0; lane < lanes; ++lane) dst[lane] = WindowVertex{sx[lane], sy[lane], sz[lane], sw[lane]};
+}
+
 constexpr int kSoaSlots = VertexLayout::kClipDistance + kMaxClipDistances + kMaxVaryings;
 using SoaBlock = float[kSoaSlots][simd::kLanes];
 using TransposeFn = void (*)(const SoaBlock&, int lanes, int slots, float* dst);
@@ -282,6 +309,7 @@ void shadeVertices(const VertexShadingJob& job, const uint32_t* ids, size_t coun
   // Lane-to-vertex transposes with the slot count known at compile time (fully unrolled) for the
   // common vertex sizes.
   auto transpose = transposeFor(slotCount);
+  const bool withWindow = out.hasWindow() && job.viewport;
   for (size_t start = 0; start < count; start += simd::kLanes) {
     const int n = int(std::min<size_t>(simd::kLanes, count - start));
     const uint32_t* blockIds = ids + start;
@@ -309,6 +337,7 @@ void shadeVertices(const VertexShadingJob& job, const uint32_t* ids, size_t coun
     blockClipCodes(vout, layout, job.guardBand, job.clipPlanes).store(codes);
     transpose(soa, n, slotCount, out.vertex(outStart + start));
     for (int lane = 0; lane < n; ++lane) out.code(outStart + start + size_t(lane)) = uint32_t(codes[lane]);
+    if (withWindow) blockWindow(vout, *job.viewport, n, out.window() + outStart + start);
     if (edgeFlags) {
       if (edgeConstant) {
         std::memset(edgeFlags + start, edgeValue, size_t(n));

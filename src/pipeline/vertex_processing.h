@@ -23,10 +23,14 @@ struct VertexShadingJob {
   int instanceId = 0;
   GuardBand guardBand;
   ClipPlanesInUse clipPlanes;
+  // Window coordinates are computed (into out.window()) when out.hasWindow(); then this is the
+  // draw's viewport.
+  const Viewport* viewport = nullptr;
 };
 
 // Shades vertices ids[0..count) into out[outStart ..); edgeFlags (if not null) gets each
-// vertex's edge flag.
+// vertex's edge flag. With out.hasWindow() each vertex's window coordinates are stored as well,
+// bit-identical to the scalar transform in setup (same operations in the same order).
 void shadeVertices(const VertexShadingJob& job, const uint32_t* ids, size_t count, ShadedVertices& out,
                    size_t outStart, uint8_t* edgeFlags);
 
