@@ -309,12 +309,7 @@ struct Device::Impl {
         // Window coordinates from the vertex stage: no division per primitive vertex.
         const WindowVertex w[3] = {verts.window(p.v[0]), verts.window(p.v[1]), verts.window(p.v[2])};
         if (!windowValid(w[0]) || !windowValid(w[1]) || !windowValid(w[2])) return;
-        poly.count = 3;
-        for (int i = 0; i < 3; ++i) {
-          poly.v[i] = v[i];
-          poly.edgeVisible[i] = (edges >> i) & 1;
-        }
-        c.setup.polygon(poly, w, provoking, p.primitiveId);
+        c.setup.unclippedTriangle(v, w, edges, provoking, p.primitiveId);
         return;
       }
       if (orCode) {

@@ -64,6 +64,35 @@ void PrimitiveSetup::polygon(const ClippedPolygon& poly, const float* provoking,
   polygon(poly, w, provoking, primitiveId);
 }
 
+void PrimitiveSetup::unclippedTriangle(const float* const v[3], const WindowVertex w[3], uint8_t edges,
+                                       const float* provoking, uint32_t primitiveId) {
+  // polygon()'s facing and culling for three vertices, without building the polygon (the same
+  // sums in the same order).
+  double area = 0.0;
+  area += double(w[0].x) * w[1].y - double(w[1].x) * w[0].y;
+  area += double(w[1].x) * w[2].y - double(w[2].x) * w[1].y;
+  area += double(w[2].x) * w[0].y - double(w[0].x) * w[2].y;
+  const RasterState& rs = draw_->state.raster;
+  const bool front = (area > 0.0) == rs.frontCounterClockwise;
+  const PolygonMode mode = front ? rs.frontMode : rs.backMode;
+  if (mode != PolygonMode::Fill || draw_->observer) [[unlikely]] {
+    ClippedPolygon poly;
+    poly.count = 3;
+    for (int i = 0; i < 3; ++i) {
+      poly.v[i] = v[i];
+      poly.edgeVisible[i] = (edges >> i) & 1;
+    }
+    polygon(poly, w, provoking, primitiveId);
+    return;
+  }
+  if (rs.cull == CullMode::FrontAndBack || (rs.cull == CullMode::Front && front) ||
+      (rs.cull == CullMode::Back && !front) || area == 0.0) {
+    ++culled;
+    return;
+  }
+  triangle(v, w, provoking, primitiveId, front, rs.offsetFill ? polygonOffset(w, 3) : 0.0f);
+}
+
 void PrimitiveSetup::polygon(const ClippedPolygon& poly, const WindowVertex* w, const float* provoking,
                              uint32_t primitiveId) {
   const int n = poly.count;
@@ -112,7 +141,8 @@ void PrimitiveSetup::polygon(const ClippedPolygon& poly, const WindowVertex* w, 
 
 namespace {
 int64_t snap(float f) { return int64_t(std::floor(double(f) * kSubpixelScale + 0.5)); }
-int floorDiv(int64_t a, int64_t b) { return int(a >= 0 ? a / b : -((-a + b - 1) / b)); }
+// floor(a / kSubpixelScale): C++20 shifts signed values arithmetically.
+int floorSubpixel(int64_t a) { return int(a >> kSubpixelBits); }
 }  // namespace
 
 void PrimitiveSetup::triangle(const float* const vin[3], const WindowVertex win[3], const float* provoking,
@@ -144,10 +174,10 @@ void PrimitiveSetup::triangle(const float* const vin[3], const WindowVertex win[
   // Bounding box of pixel centres that can be covered, clipped to the draw's rectangle.
   int64_t minXf = std::min({X[0], X[1], X[2]}), maxXf = std::max({X[0], X[1], X[2]});
   int64_t minYf = std::min({Y[0], Y[1], Y[2]}), maxYf = std::max({Y[0], Y[1], Y[2]});
-  int minX = std::max(d.clipMinX, floorDiv(minXf - kSubpixelScale / 2, kSubpixelScale));
-  int maxX = std::min(d.clipMaxX, floorDiv(maxXf - kSubpixelScale / 2, kSubpixelScale));
-  int minY = std::max(d.clipMinY, floorDiv(minYf - kSubpixelScale / 2, kSubpixelScale));
-  int maxY = std::min(d.clipMaxY, floorDiv(maxYf - kSubpixelScale / 2, kSubpixelScale));
+  int minX = std::max(d.clipMinX, floorSubpixel(minXf - kSubpixelScale / 2));
+  int maxX = std::min(d.clipMaxX, floorSubpixel(maxXf - kSubpixelScale / 2));
+  int minY = std::max(d.clipMinY, floorSubpixel(minYf - kSubpixelScale / 2));
+  int maxY = std::min(d.clipMaxY, floorSubpixel(maxYf - kSubpixelScale / 2));
   if (minX > maxX || minY > maxY) {
     ++culled;
     return;

@@ -93,6 +93,10 @@ class PrimitiveSetup {
   // The same with the vertices' window coordinates already computed (all windowValid), as the
   // vertex stage stores them.
   void polygon(const ClippedPolygon& poly, const WindowVertex* window, const float* provoking, uint32_t primitiveId);
+  // An unclipped triangle with its vertices' window coordinates (all windowValid); edges: bit i
+  // set = edge i is a boundary edge (for polygon line/point mode).
+  void unclippedTriangle(const float* const v[3], const WindowVertex window[3], uint8_t edges, const float* provoking,
+                         uint32_t primitiveId);
   // Returns the number of pixels the line advances along its major axis (for line stipple
   // continuing across the segments of a strip).
   float line(const float* a, const float* b, const float* provoking, uint32_t primitiveId, float stippleCarry,
