@@ -260,6 +260,12 @@ struct Device::Impl {
     c.setup.begin(draw, c.arena, c.vertices.layout(), &Impl::binPrimitive, &c);
     c.clipper.configure(c.vertices.layout(), job.guardBand);
 
+    if (call.primitive == Primitive::Triangles && !anyRestart && !program.geometry && !draw->observer) {
+      independentTriangles(c, firstPrimitiveId, count);
+      if (detailedStatistics) c.primitiveSeconds += std::chrono::duration<double>(Clock::now() - primitivesStart).count();
+      return;
+    }
+
     // Runs between restart markers.
     uint32_t primitiveId = firstPrimitiveId;
     uint32_t runStart = 0;
@@ -282,6 +288,41 @@ struct Device::Impl {
       runStart = i + 1;
     }
     if (detailedStatistics) c.primitiveSeconds += std::chrono::duration<double>(Clock::now() - primitivesStart).count();
+  }
+
+  // GL_TRIANGLES without restart, geometry shader or observer: assembly, trivial reject and
+  // the unclipped path fused into one loop over the chunk's slots, in primitive order; what
+  // needs clipping takes processPrimitive's path.
+  void independentTriangles(Chunk& c, uint32_t firstPrimitiveId, uint32_t count) {
+    const ShadedVertices& verts = c.vertices;
+    const uint32_t* slots = c.slots.data();
+    const RasterState& rs = c.draw->state.raster;
+    // Edge flags only matter to polygon line and point modes.
+    const bool needEdges = rs.frontMode != PolygonMode::Fill || rs.backMode != PolygonMode::Fill;
+    const uint8_t* edgeFlags = c.edgeFlags.data();
+    const bool windows = verts.hasWindow();
+    uint32_t primitiveId = firstPrimitiveId;
+    float stippleCarry = 0.0f;
+    for (uint32_t i = 0; i + 2 < count; i += 3, ++primitiveId) {
+      const uint32_t a = slots[i], b = slots[i + 1], d = slots[i + 2];
+      ++c.primitivesAssembled;
+      const uint32_t c0 = verts.code(a), c1 = verts.code(b), c2 = verts.code(d);
+      if ((c0 & c1 & c2) & (kViewVolumeBits | kClipW | kClipUser0 * 0xffu)) {
+        ++c.setup.culled;
+        continue;
+      }
+      if (((c0 | c1 | c2) & kMustClipBits) || !windows) {
+        AssembledPrimitive p{{a, b, d}, 3, 7, d, primitiveId};
+        processPrimitive(c, verts, p, edgeFlags, stippleCarry, Primitive::Triangles);
+        continue;
+      }
+      const WindowVertex w[3] = {verts.window(a), verts.window(b), verts.window(d)};
+      if (!windowValid(w[0]) || !windowValid(w[1]) || !windowValid(w[2])) continue;
+      uint8_t edges = 7;
+      if (needEdges) edges = uint8_t(edgeFlags[a] | edgeFlags[b] << 1 | edgeFlags[d] << 2);
+      const float* v[3] = {verts.vertex(a), verts.vertex(b), verts.vertex(d)};
+      c.setup.unclippedTriangle(v, w, edges, v[2], primitiveId);
+    }
   }
 
   // Clip, set up and bin one assembled primitive whose vertices live in `verts`.
