@@ -183,7 +183,10 @@ void PrimitiveSetup::triangle(const float* const vin[3], const WindowVertex win[
     return;
   }
 
-  auto* prim = arena_->allocate<RasterPrimitive>();
+  // The primitive and its varying planes in one allocation, so they share cache lines.
+  const int nv = d.varyingCount;
+  auto* prim = static_cast<RasterPrimitive*>(
+      arena_->allocate(sizeof(RasterPrimitive) + sizeof(Plane) * size_t(nv), alignof(RasterPrimitive) < 16 ? 16 : alignof(RasterPrimitive)));
   prim->kind = PrimitiveKind::Triangle;
   prim->frontFacing = frontFacing;
   prim->smooth = false;
@@ -195,7 +198,6 @@ void PrimitiveSetup::triangle(const float* const vin[3], const WindowVertex win[
   prim->maxY = maxY;
   prim->refX = minX;
   prim->refY = minY;
-  prim->stipple = false;
 
   for (int e = 0; e < 3; ++e) {
     const int a = o[e], b = o[(e + 1) % 3];
@@ -229,8 +231,7 @@ void PrimitiveSetup::triangle(const float* const vin[3], const WindowVertex win[
   prim->z = plane(double(win[i0].z) + depthOffset, double(win[i1].z) + depthOffset, double(win[i2].z) + depthOffset);
   prim->invW = plane(win[i0].invW, win[i1].invW, win[i2].invW);
 
-  const int nv = d.varyingCount;
-  prim->varyings = nv ? arena_->allocate<Plane>(size_t(nv)) : nullptr;
+  prim->varyings = nv ? reinterpret_cast<Plane*>(prim + 1) : nullptr;
   const int vo = layout_.varyingOffset();
   const float* va = vin[i0] + vo;
   const float* vb = vin[i1] + vo;

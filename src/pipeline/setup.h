@@ -58,26 +58,34 @@ struct RasterPrimitive {
   int minX, minY, maxX, maxY;  // inclusive pixel bounds, within the draw's clip rectangle
   int refX, refY;              // plane origin
 
-  // Triangles: edge i is covered where stepX[i] * px + stepY[i] * py + c[i] >= 0.
-  int64_t edgeC[3], edgeStepX[3], edgeStepY[3];
+  // Triangles use the edges, lines and points the fields after them: the two share storage
+  // (a smaller primitive is less memory traffic between front end and back end).
+  union {
+    // Triangles: edge i is covered where stepX[i] * px + stepY[i] * py + c[i] >= 0.
+    struct {
+      int64_t edgeC[3], edgeStepX[3], edgeStepY[3];
+    };
+    struct {
+      // Lines: the pixel centre (px+0.5, py+0.5) is covered when its major-axis coordinate m lies
+      // in [majorStart, majorEnd) and its minor coordinate n in
+      // [minorAt(m) - halfWidth, minorAt(m) + halfWidth).
+      bool xMajor;
+      float majorStart, majorEnd;
+      float minorOrigin, minorSlope;  // minorAt(m) = minorOrigin + minorSlope * m
+      float halfWidth;
+      int stippleFactor;
+      uint16_t stipplePattern;
+      bool stipple;
+      float stippleOrigin;  // major coordinate where stipple counting starts, minus any carried count
 
-  // Lines: the pixel centre (px+0.5, py+0.5) is covered when its major-axis coordinate m lies in
-  // [majorStart, majorEnd) and its minor coordinate n in [minorAt(m) - halfWidth, minorAt(m) + halfWidth).
-  bool xMajor;
-  float majorStart, majorEnd;
-  float minorOrigin, minorSlope;  // minorAt(m) = minorOrigin + minorSlope * m
-  float halfWidth;
-  int stippleFactor;
-  uint16_t stipplePattern;
-  bool stipple;
-  float stippleOrigin;  // major coordinate where stipple counting starts, minus any carried count
-
-  // Points: centre and size in window coordinates.
-  float pointX, pointY, pointSize;
+      // Points: centre and size in window coordinates (lines: pointSize is the major axis' sign).
+      float pointX, pointY, pointSize;
+    };
+  };
 
   Plane z;
   Plane invW;
-  Plane* varyings;  // draw->varyingCount planes
+  Plane* varyings;  // draw->varyingCount planes (for triangles, right after the primitive)
 };
 
 // Builds raster primitives and hands them to a sink (the binner).
