@@ -44,6 +44,11 @@ constexpr uint32_t kPastEndVertex = 0xfffffffeu;
 uint32_t vertexIdOrPastEnd(int64_t id) { return id >= 0 && id < int64_t(kPastEndVertex) ? uint32_t(id) : kPastEndVertex; }
 // Below this many elements a draw's front end runs on the calling thread alone.
 constexpr uint32_t kParallelFrontEndElements = 6144;
+// Large draws are cut into up to this many chunks per thread, of at least kMinChunkElements:
+// with more chunks than threads, a thread that is held up (other load, a denser chunk) leaves
+// less of the draw to wait for.
+constexpr size_t kChunksPerThread = 8;
+constexpr uint32_t kMinChunkElements = 3072;
 
 struct ClearPayload {
   ClearRequest request;
@@ -125,7 +130,7 @@ bool readIndices(const IndexInput& in, size_t begin, uint32_t count, uint32_t* s
 
 struct Device::Impl {
   explicit Impl(int threads) : pool(threads), arenas(size_t(pool.threadCount())), counters(size_t(pool.threadCount())) {
-    chunks.resize(size_t(pool.threadCount()) * 2);
+    chunks.resize(size_t(pool.threadCount()) * kChunksPerThread);
   }
 
   // Scratch of one front-end chunk; reused across draws.
@@ -522,7 +527,7 @@ struct Device::Impl {
     uint32_t chunkCount = 1;
     if (threads > 1 && rule.splittable && !restart && call.count >= kParallelFrontEndElements && !program.geometry &&
         !observer)
-      chunkCount = uint32_t(std::min<size_t>(chunks.size(), size_t(threads) * 2));
+      chunkCount = uint32_t(std::clamp<size_t>(call.count / kMinChunkElements, 2, chunks.size()));
 
     for (int instance = 0; instance < call.instanceCount; ++instance) {
       job.instanceId = instance;
