@@ -208,6 +208,21 @@ TEST(VertexInput, PrimitiveRestart) {
   EXPECT_EQ(n.lit(), (std::vector<int>{0, 3, 6, 9}));
 }
 
+TEST(VertexInput, IndicesPastTheEndReadZero) {
+  {
+    // The elements past the data read index 0, which is the restart index here: nothing drawn.
+    IndexedRig r;
+    r.draw(Primitive::Points, std::vector<uint8_t>{3, 5}, IndexType::UInt8, 0, true, 0, 4);
+    EXPECT_EQ(r.lit(), (std::vector<int>{3, 5}));
+  }
+  {
+    // Without restart they are index 0, offset by the base vertex like any other index.
+    IndexedRig r;
+    r.draw(Primitive::Points, std::vector<uint16_t>{3, 5}, IndexType::UInt16, 2, false, 0xffffffffu, 4);
+    EXPECT_EQ(r.lit(), (std::vector<int>{2, 5, 7}));
+  }
+}
+
 TEST(VertexInput, OutOfRangeIndicesNeverCrash) {
   IndexedRig r;
   // Huge indices, an index buffer shorter than count (the rest reads index 0), wrapping base vertex.
