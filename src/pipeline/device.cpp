@@ -3,7 +3,8 @@
 // Front end (at draw time, on every core for large draws): the draw's elements are split into
 // chunks at primitive boundaries; each chunk fetches and shades its vertices, assembles
 // primitives, runs the geometry shader, clips, sets up and bins them into per-tile lists of its
-// own. The chunks' lists are then spliced in chunk order, so the per-tile command order is the
+// own. The vertex stage stores each vertex's clip code and window coordinates once, so unclipped
+// triangles go from the clip-code test straight to setup (GL_TRIANGLES in one fused loop). The chunks' lists are then spliced in chunk order, so the per-tile command order is the
 // draw order whatever the thread timing.
 // Back end (at flush): tiles are rasterized and shaded in parallel, each by one thread, in
 // command order. Output is therefore identical for any thread count.
