@@ -3,7 +3,8 @@
 // Front end (at draw time, on every core for large draws): the draw's elements are split into
 // chunks at primitive boundaries; each chunk fetches and shades its vertices, assembles
 // primitives, runs the geometry shader, clips, sets up and bins them into per-tile lists of its
-// own. The chunks' lists are then spliced in chunk order, so the per-tile command order is the
+// own. The vertex stage stores each vertex's clip code and window coordinates once, so unclipped
+// triangles go from the clip-code test straight to setup (GL_TRIANGLES in one fused loop). The chunks' lists are then spliced in chunk order, so the per-tile command order is the
 // draw order whatever the thread timing.
 // Back end (at flush): tiles are rasterized and shaded in parallel, each by one thread, in
 // command order. Output is therefore identical for any thread count.
@@ -45,6 +46,11 @@ constexpr uint32_t kPastEndVertex = 0xfffffffeu;
 uint32_t vertexIdOrPastEnd(int64_t id) { return id >= 0 && id < int64_t(kPastEndVertex) ? uint32_t(id) : kPastEndVertex; }
 // Below this many elements a draw's front end runs on the calling thread alone.
 constexpr uint32_t kParallelFrontEndElements = 6144;
+// Large draws are cut into up to this many chunks per thread, of at least kMinChunkElements:
+// with more chunks than threads, a thread that is held up (other load, a denser chunk) leaves
+// less of the draw to wait for.
+constexpr size_t kChunksPerThread = 8;
+constexpr uint32_t kMinChunkElements = 3072;
 
 struct ClearPayload {
   ClearRequest request;
@@ -69,32 +75,64 @@ ChunkRule chunkRule(Primitive p) {
   }
 }
 
-uint32_t readIndex(const IndexInput& in, size_t i) {
-  const size_t bytes = in.type == IndexType::UInt8 ? 1 : in.type == IndexType::UInt16 ? 2 : 4;
-  // Robust access: indices past the end of the index data read as 0.
-  if (!in.data || (i + 1) * bytes > in.sizeBytes) return 0;
-  const auto* p = static_cast<const uint8_t*>(in.data) + i * bytes;
-  switch (in.type) {
-    case IndexType::UInt8: return *p;
-    case IndexType::UInt16: {
-      uint16_t v;
-      std::memcpy(&v, p, 2);
-      return v;
+// Element -> vertex id for elements [begin, begin + count) of typed index data, into slots;
+// restart indices become kRestartMarker. Returns whether any restart occurred; minId/maxId get
+// the range of the ids. Indices past the end of the data read as 0 (robust access).
+template <class T>
+bool readIndices(const IndexInput& in, size_t begin, uint32_t count, uint32_t* slots, uint32_t& minId,
+                 uint32_t& maxId) {
+  const size_t available = in.data ? in.sizeBytes / sizeof(T) : 0;
+  const size_t inBounds = begin >= available ? 0 : std::min<size_t>(count, available - begin);
+  const auto* src = static_cast<const uint8_t*>(in.data) + begin * sizeof(T);
+  uint32_t lo = minId, hi = maxId;
+  bool anyRestart = false;
+  if (!in.primitiveRestart && in.baseVertex == 0) {
+    // The common case: ids are the indices (the two largest 32-bit values name no vertex).
+    for (size_t i = 0; i < inBounds; ++i) {
+      T index;
+      std::memcpy(&index, src + i * sizeof(T), sizeof(T));
+      uint32_t id = uint32_t(index);
+      if constexpr (sizeof(T) == 4) id = std::min(id, kPastEndVertex);
+      slots[i] = id;
+      lo = std::min(lo, id);
+      hi = std::max(hi, id);
     }
-    case IndexType::UInt32: {
-      uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
+  } else {
+    for (size_t i = 0; i < inBounds; ++i) {
+      T index;
+      std::memcpy(&index, src + i * sizeof(T), sizeof(T));
+      if (in.primitiveRestart && uint32_t(index) == in.restartIndex) {
+        slots[i] = kRestartMarker;
+        anyRestart = true;
+        continue;
+      }
+      const uint32_t id = vertexIdOrPastEnd(int64_t(index) + in.baseVertex);
+      slots[i] = id;
+      lo = std::min(lo, id);
+      hi = std::max(hi, id);
     }
   }
-  return 0;
+  for (size_t i = inBounds; i < count; ++i) {
+    if (in.primitiveRestart && in.restartIndex == 0) {
+      slots[i] = kRestartMarker;
+      anyRestart = true;
+      continue;
+    }
+    const uint32_t id = vertexIdOrPastEnd(in.baseVertex);
+    slots[i] = id;
+    lo = std::min(lo, id);
+    hi = std::max(hi, id);
+  }
+  minId = lo;
+  maxId = hi;
+  return anyRestart;
 }
 
 }  // namespace
 
 struct Device::Impl {
   explicit Impl(int threads) : pool(threads), arenas(size_t(pool.threadCount())), counters(size_t(pool.threadCount())) {
-    chunks.resize(size_t(pool.threadCount()) * 2);
+    chunks.resize(size_t(pool.threadCount()) * kChunksPerThread);
   }
 
   // Scratch of one front-end chunk; reused across draws.
@@ -186,22 +224,19 @@ struct Device::Impl {
     c.slots.resize(count);
     uint32_t minId = 0xffffffffu, maxId = 0;
     bool anyRestart = false;
-    for (uint32_t i = 0; i < count; ++i) {
-      uint32_t id;
-      if (call.indices) {
-        uint32_t index = readIndex(*call.indices, begin + i);
-        if (call.indices->primitiveRestart && index == call.indices->restartIndex) {
-          c.slots[i] = kRestartMarker;
-          anyRestart = true;
-          continue;
-        }
-        id = vertexIdOrPastEnd(int64_t(index) + call.indices->baseVertex);
-      } else {
-        id = vertexIdOrPastEnd(int64_t(call.first) + begin + i);
+    if (call.indices) {
+      switch (call.indices->type) {
+        case IndexType::UInt8: anyRestart = readIndices<uint8_t>(*call.indices, begin, count, c.slots.data(), minId, maxId); break;
+        case IndexType::UInt16: anyRestart = readIndices<uint16_t>(*call.indices, begin, count, c.slots.data(), minId, maxId); break;
+        case IndexType::UInt32: anyRestart = readIndices<uint32_t>(*call.indices, begin, count, c.slots.data(), minId, maxId); break;
       }
-      c.slots[i] = id;
-      minId = std::min(minId, id);
-      maxId = std::max(maxId, id);
+    } else {
+      for (uint32_t i = 0; i < count; ++i) {
+        const uint32_t id = vertexIdOrPastEnd(int64_t(call.first) + begin + i);
+        c.slots[i] = id;
+        minId = std::min(minId, id);
+        maxId = std::max(maxId, id);
+      }
     }
     if (minId > maxId) return;
     const uint64_t span = uint64_t(maxId) - minId + 1;
@@ -219,7 +254,7 @@ struct Device::Impl {
         c.slots[i] = uint32_t(c.ids.size() - 1);
       }
     }
-    c.vertices.resize(c.ids.size());
+    c.vertices.resize(c.ids.size(), true);
     c.edgeFlags.resize(c.ids.size());
     using Clock = std::chrono::steady_clock;
     const Clock::time_point shadeStart = detailedStatistics ? Clock::now() : Clock::time_point{};
@@ -235,6 +270,12 @@ struct Device::Impl {
     c.clipper.configure(c.vertices.layout(), job.guardBand);
     if (call.primitive == Primitive::Patches) {
       runPatches(c, call, *draw, job, count, firstPrimitiveId);
+      if (detailedStatistics) c.primitiveSeconds += std::chrono::duration<double>(Clock::now() - primitivesStart).count();
+      return;
+    }
+
+    if (call.primitive == Primitive::Triangles && !anyRestart && !program.geometry && !draw->observer) {
+      independentTriangles(c, firstPrimitiveId, count);
       if (detailedStatistics) c.primitiveSeconds += std::chrono::duration<double>(Clock::now() - primitivesStart).count();
       return;
     }
@@ -263,6 +304,41 @@ struct Device::Impl {
     if (detailedStatistics) c.primitiveSeconds += std::chrono::duration<double>(Clock::now() - primitivesStart).count();
   }
 
+  // GL_TRIANGLES without restart, geometry shader or observer: assembly, trivial reject and
+  // the unclipped path fused into one loop over the chunk's slots, in primitive order; what
+  // needs clipping takes processPrimitive's path.
+  void independentTriangles(Chunk& c, uint32_t firstPrimitiveId, uint32_t count) {
+    const ShadedVertices& verts = c.vertices;
+    const uint32_t* slots = c.slots.data();
+    const RasterState& rs = c.draw->state.raster;
+    // Edge flags only matter to polygon line and point modes.
+    const bool needEdges = rs.frontMode != PolygonMode::Fill || rs.backMode != PolygonMode::Fill;
+    const uint8_t* edgeFlags = c.edgeFlags.data();
+    const bool windows = verts.hasWindow();
+    uint32_t primitiveId = firstPrimitiveId;
+    float stippleCarry = 0.0f;
+    for (uint32_t i = 0; i + 2 < count; i += 3, ++primitiveId) {
+      const uint32_t a = slots[i], b = slots[i + 1], d = slots[i + 2];
+      ++c.primitivesAssembled;
+      const uint32_t c0 = verts.code(a), c1 = verts.code(b), c2 = verts.code(d);
+      if ((c0 & c1 & c2) & (kViewVolumeBits | kClipW | kClipUser0 * 0xffu)) {
+        ++c.setup.culled;
+        continue;
+      }
+      if (((c0 | c1 | c2) & kMustClipBits) || !windows) {
+        AssembledPrimitive p{{a, b, d}, 3, 7, d, primitiveId};
+        processPrimitive(c, verts, p, edgeFlags, stippleCarry, Primitive::Triangles);
+        continue;
+      }
+      const WindowVertex w[3] = {verts.window(a), verts.window(b), verts.window(d)};
+      if (!windowValid(w[0]) || !windowValid(w[1]) || !windowValid(w[2])) continue;
+      uint8_t edges = 7;
+      if (needEdges) edges = uint8_t(edgeFlags[a] | edgeFlags[b] << 1 | edgeFlags[d] << 2);
+      const float* v[3] = {verts.vertex(a), verts.vertex(b), verts.vertex(d)};
+      c.setup.unclippedTriangle(v, w, edges, v[2], primitiveId);
+    }
+  }
+
   // Clip, set up and bin one assembled primitive whose vertices live in `verts`.
   void processPrimitive(Chunk& c, const ShadedVertices& verts, const AssembledPrimitive& p, const uint8_t* edgeFlags,
                         float& stippleCarry, Primitive type) {
@@ -284,6 +360,13 @@ struct Device::Impl {
       const float* provoking = verts.vertex(p.provoking);
       ClippedPolygon poly;
       const uint32_t orCode = (c0 | c1 | c2) & planesMask;
+      if (!orCode && verts.hasWindow()) {
+        // Window coordinates from the vertex stage: no division per primitive vertex.
+        const WindowVertex w[3] = {verts.window(p.v[0]), verts.window(p.v[1]), verts.window(p.v[2])};
+        if (!windowValid(w[0]) || !windowValid(w[1]) || !windowValid(w[2])) return;
+        c.setup.unclippedTriangle(v, w, edges, provoking, p.primitiveId);
+        return;
+      }
       if (orCode) {
         ++c.primitivesClipped;
         if (c.draw->observer) [[unlikely]]
@@ -492,6 +575,7 @@ struct Device::Impl {
     job.guardBand.y = band(vp.y, vp.height);
     job.clipPlanes.near = job.clipPlanes.far = !call.state->raster.depthClamp;
     job.clipPlanes.userMask = call.state->raster.clipDistanceMask;
+    job.viewport = &call.state->viewport;
     currentJob = &job;
 
     VertexLayout layout;
@@ -506,7 +590,7 @@ struct Device::Impl {
     uint32_t chunkCount = 1;
     if (threads > 1 && rule.splittable && !restart && call.count >= kParallelFrontEndElements && !program.geometry &&
         !observer)
-      chunkCount = uint32_t(std::min<size_t>(chunks.size(), size_t(threads) * 2));
+      chunkCount = uint32_t(std::clamp<size_t>(call.count / kMinChunkElements, 2, chunks.size()));
 
     for (int instance = 0; instance < call.instanceCount; ++instance) {
       job.instanceId = instance;
