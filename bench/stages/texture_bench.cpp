@@ -78,6 +78,12 @@ void BM_Trilinear2D_RGBA8_Minified(benchmark::State& state) {
 }
 BENCHMARK(BM_Trilinear2D_RGBA8_Minified);
 
+void BM_LinearMipmapNearest2D_RGBA8_Minified(benchmark::State& state) {
+  Texture tex = noiseTexture(512);
+  sampleRegion(state, tex, makeSampler(Filter::LinearMipmapNearest, Filter::Linear, Wrap::Repeat), 2.7f);
+}
+BENCHMARK(BM_LinearMipmapNearest2D_RGBA8_Minified);
+
 void BM_Nearest2D_RGBA8(benchmark::State& state) {
   Texture tex = noiseTexture(256);
   sampleRegion(state, tex, makeSampler(Filter::Nearest, Filter::Nearest, Wrap::Repeat), 0.8f);

@@ -471,6 +471,30 @@ inline void storeBlockRows(void* row0, void* row1, Int v) {
 #endif
 }
 
+// Eight 32-bit loads: lane i reads (lo or hi)[index[i]], lanes 0-3 (the block's first quad) from
+// lo and lanes 4-7 from hi, so the two quads of a block may read different arrays (texture mip
+// levels). Every index must be valid for its array. With AVX2 this is vpgatherdd, measured
+// faster than eight scalar loads for texture sampling (bench/stages/texture_bench.cpp).
+inline Int gather(const int32_t* lo, const int32_t* hi, Int index) {
+#if !defined(GLINT_SIMD_SCALAR) && defined(__AVX2__)
+  typedef int32_t Half __attribute__((vector_size(16)));
+  const Half all = {-1, -1, -1, -1};
+  if (lo == hi)
+    return Int(IntLanes(__builtin_ia32_gathersiv8si(IntLanes{}, lo, index.v, IntLanes{-1, -1, -1, -1, -1, -1, -1, -1}, 4)));
+  const Half a = __builtin_ia32_gathersiv4si(Half{}, lo, __builtin_shufflevector(index.v, index.v, 0, 1, 2, 3), all, 4);
+  const Half b = __builtin_ia32_gathersiv4si(Half{}, hi, __builtin_shufflevector(index.v, index.v, 4, 5, 6, 7), all, 4);
+  return Int(IntLanes(__builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7)));
+#else
+  Int r;
+  for (int i = 0; i < kLanes; ++i) {
+    int32_t x;
+    std::memcpy(&x, (i < kLanes / 2 ? lo : hi) + index[i], 4);
+    r.set(i, x);
+  }
+  return r;
+#endif
+}
+
 // Screen-space derivatives within each 2x2 quad (GL "coarse" derivatives: one value per quad, the
 // difference along the quad's top row for x and its left column for y).
 inline Float dFdx(Float v) {

@@ -254,6 +254,7 @@ struct Request {
   Int face;
   int singleFace;  // the face every lane reads, or -1 when they differ
   bool compare;
+  bool rgba8;  // a 2D (or cube face) RGBA8 texture without depth comparison: see sampleRgba8
   Float reference;
 };
 
@@ -315,6 +316,104 @@ Vec4v filterLevels(const Request& q, const LaneLevels& L, bool uniform, bool lin
   return {Float(0.0f), Float(0.0f), Float(0.0f), Float(1.0f)};
 }
 
+// ---- The RGBA8 2D path ----
+// Most texturing reads 2D RGBA8 levels without border texels (REPEAT, MIRRORED_REPEAT,
+// CLAMP_TO_EDGE, and GL_CLAMP under NEAREST). That path gathers whole 32-bit texels, one lane per
+// pixel, and filters the four channels with weights shared across them; its arithmetic is the
+// general path's operation for operation (decode to [0, 1], then the same lerps), so both give
+// bit-identical colours. Each quad of the block may read its own level (the LOD is per quad).
+struct Rgba8Level {
+  const int32_t* base[2];  // quad 0 (lanes 0-3), quad 1 (lanes 4-7)
+  Int w, h;
+  Float wf, hf;
+  bool pow2W, pow2H;  // both quads' widths (heights) are powers of two
+};
+
+// texel::linearIndex, with REPEAT over a power-of-two size wrapping i0 and i1 by an AND with
+// n - 1 (the same indices as its compare-and-select wrap, which holds for any size).
+GLINT_TEXEL_INLINE texel::LinearIndex rgba8LinearIndex(Wrap wrap, bool pow2, Float s, Int n, Float nf) {
+  if (wrap != Wrap::Repeat || !pow2) return texel::linearIndex(wrap, s, n, nf);
+  texel::LinearIndex r;
+  const Float u = (s - texel::floorSplit(s).value) * nf - 0.5f;
+  const texel::Floor f = texel::floorSplit(u);
+  const Int mask = n - Int(1);
+  r.alpha = u - f.value;
+  r.i0 = f.index & mask;
+  r.i1 = (f.index + Int(1)) & mask;
+  r.border0 = r.border1 = Mask::none();
+  return r;
+}
+
+struct Rgba8Texels {
+  Float c[4];
+};
+
+GLINT_TEXEL_INLINE Rgba8Texels decodeRgba8(Int packed) {
+  Rgba8Texels t;
+  for (int c = 0; c < 4; ++c) t.c[c] = simd::toFloat((packed >> (8 * c)) & Int(0xff)) * (1.0f / 255.0f);
+  return t;
+}
+
+GLINT_TEXEL_INLINE Rgba8Texels fetchRgba8(const Rgba8Level& L, Int offset) {
+  return decodeRgba8(simd::gather(L.base[0], L.base[1], offset));
+}
+
+GLINT_TEXEL_INLINE Vec4v rgba8Nearest(const Rgba8Level& L, const Wraps& wraps, Float s, Float t) {
+  const texel::NearestIndex i = texel::nearestIndex(wraps.s, s, L.w, L.wf);
+  const texel::NearestIndex j = texel::nearestIndex(wraps.t, t, L.h, L.hf);
+  const Rgba8Texels c = fetchRgba8(L, i.i + j.i * L.w);
+  return {c.c[0], c.c[1], c.c[2], c.c[3]};
+}
+
+GLINT_TEXEL_INLINE Vec4v rgba8Linear(const Rgba8Level& L, const Wraps& wraps, Float s, Float t) {
+  const texel::LinearIndex i = rgba8LinearIndex(wraps.s, L.pow2W, s, L.w, L.wf);
+  const texel::LinearIndex j = rgba8LinearIndex(wraps.t, L.pow2H, t, L.h, L.hf);
+  const Int row0 = j.i0 * L.w, row1 = j.i1 * L.w;
+  const Int p00 = simd::gather(L.base[0], L.base[1], row0 + i.i0);
+  const Int p10 = simd::gather(L.base[0], L.base[1], row0 + i.i1);
+  const Int p01 = simd::gather(L.base[0], L.base[1], row1 + i.i0);
+  const Int p11 = simd::gather(L.base[0], L.base[1], row1 + i.i1);
+  Float out[4];
+  for (int c = 0; c < 4; ++c) {
+    auto channel = [c](Int p) { return simd::toFloat((p >> (8 * c)) & Int(0xff)) * (1.0f / 255.0f); };
+    const Float t00 = channel(p00), t10 = channel(p10), t01 = channel(p01), t11 = channel(p11);
+    const Float a = t00 + (t10 - t00) * i.alpha;
+    const Float b = t01 + (t11 - t01) * i.alpha;
+    out[c] = a + (b - a) * j.alpha;
+  }
+  return {out[0], out[1], out[2], out[3]};
+}
+
+// Whether a request may take the RGBA8 2D path with this filter.
+bool takesRgba8Path(const Request& q, bool linear) {
+  return q.rgba8 && !texel::usesBorder(q.wraps.s, linear) && !texel::usesBorder(q.wraps.t, linear);
+}
+
+// The RGBA8 path for levels l0 (quad 0) and l1 (quad 1) of one face, at sanitized (s, t).
+Vec4v sampleRgba8(const Texture& tex, const Wraps& wraps, Float s, Float t, int face, int l0, int l1, bool linear) {
+  const Image& a = tex.level(l0, face);
+  const Image& b = tex.level(l1, face);
+  Rgba8Level L;
+  L.base[0] = reinterpret_cast<const int32_t*>(a.data());
+  L.base[1] = reinterpret_cast<const int32_t*>(b.data());
+  if (l0 == l1) {
+    L.w = a.width();
+    L.h = a.height();
+  } else {
+    const Mask firstQuad = Mask::firstLanes(kLanes / 2);
+    L.w = simd::select(firstQuad, Int(a.width()), Int(b.width()));
+    L.h = simd::select(firstQuad, Int(a.height()), Int(b.height()));
+  }
+  L.wf = simd::toFloat(L.w);
+  L.hf = simd::toFloat(L.h);
+  L.pow2W = std::has_single_bit(unsigned(a.width())) && std::has_single_bit(unsigned(b.width()));
+  L.pow2H = std::has_single_bit(unsigned(a.height())) && std::has_single_bit(unsigned(b.height()));
+  return linear ? rgba8Linear(L, wraps, s, t) : rgba8Nearest(L, wraps, s, t);
+}
+Vec4v sampleRgba8(const Request& q, int face, int l0, int l1, bool linear) {
+  return sampleRgba8(*q.texture, q.wraps, q.s, q.t, face, l0, l1, linear);
+}
+
 void setSizes(LaneLevels& L) {
   L.wf = simd::toFloat(L.w);
   L.hf = simd::toFloat(L.h);
@@ -323,6 +422,7 @@ void setSizes(LaneLevels& L) {
 
 // Samples one level for the whole block with NEAREST or LINEAR (faces per lane for cube maps).
 Vec4v sampleLevel(const Request& q, int level, bool linear) {
+  if (q.singleFace >= 0 && takesRgba8Path(q, linear)) return sampleRgba8(q, q.singleFace, level, level, linear);
   const Texture& tex = *q.texture;
   LaneLevels L;
   const Image& first = tex.level(level, q.singleFace >= 0 ? q.singleFace : 0);
@@ -346,6 +446,9 @@ Vec4v sampleLevels(const Request& q, Int level, bool linear) {
   bool same = true;
   for (int lane = 1; lane < kLanes; ++lane) same &= lv[lane] == lv[0];
   if (same) return sampleLevel(q, lv[0], linear);
+  if (q.singleFace >= 0 && takesRgba8Path(q, linear) && lv[1] == lv[0] && lv[2] == lv[0] && lv[3] == lv[0] &&
+      lv[5] == lv[4] && lv[6] == lv[4] && lv[7] == lv[4])
+    return sampleRgba8(q, q.singleFace, lv[0], lv[4], linear);
   const Texture& tex = *q.texture;
   LaneLevels L;
   for (int lane = 0; lane < kLanes; ++lane) {
@@ -505,6 +608,7 @@ Request makeRequest(const Texture& tex, const SamplerState& S, const Vec3v& coor
     q.r = texel::sanitize(coords.z);
     q.wraps = {S.wrapS, S.wrapT, S.wrapR};
   }
+  q.rgba8 = tex.format() == Format::RGBA8 && q.dims == 2;
   if (S.compareEnabled && isDepthFormat(tex.format()) && q.dims <= 2 && tex.type() != TextureType::kCube) {
     q.compare = true;
     // Fixed-function shadow lookups compare the r coordinate, clamped to [0, 1] like the depth.
@@ -603,6 +707,99 @@ Vec4v sampleImplicit(const Texture& tex, const Request& q, const Vec3v& coords, 
   return sampleWithLambda(q, lambda);
 }
 
+// ---- Implicit LOD for RGBA8 2D textures, one quad at a time ----
+// The general path computes lambda, the min/mag switch and the levels per lane although they are
+// constant over each quad (the LOD is per quad). For 2D RGBA8 textures whose wraps never read the
+// border, and a bias constant over each quad, this path makes those choices once per quad in
+// scalar code, with the same operations in the same order as the per-lane code (so the colours
+// are bit-identical), and samples through sampleRgba8.
+bool rgba8Wrap(Wrap w) { return w == Wrap::Repeat || w == Wrap::MirroredRepeat || w == Wrap::ClampToEdge; }
+
+bool takesRgba8Implicit(const Texture& tex, const SamplerState& S, Float bias) {
+  if (tex.format() != Format::RGBA8 || tex.type() != TextureType::k2D || !rgba8Wrap(S.wrapS) || !rgba8Wrap(S.wrapT))
+    return false;
+  return simd::all(simd::equal(bias, simd::select(Mask::firstLanes(kLanes / 2), Float(bias[0]), Float(bias[4]))));
+}
+
+// What one quad reads: levels level0 and level1 blended by frac (0: level0 only), with LINEAR or
+// NEAREST. Mirrors sampleWithLambda and sampleMinified for one lambda.
+struct QuadLevels {
+  int level0, level1;
+  float frac;
+  bool linear;
+};
+
+GLINT_TEXEL_INLINE QuadLevels chooseQuadLevels(const SamplerState& S, int top, float lambda) {
+  const int base = S.baseLevel;
+  const QuadLevels magnified{base, base, 0.0f, S.magFilter == Filter::Linear};
+  if (!needsLambda(S)) return magnified;
+  const float c = S.magFilter == Filter::Linear &&
+                          (S.minFilter == Filter::NearestMipmapNearest || S.minFilter == Filter::NearestMipmapLinear)
+                      ? 0.5f
+                      : 0.0f;
+  if (lambda <= c) return magnified;
+  const float lam = lambda > 0.0f ? (64.0f < lambda ? 64.0f : lambda) : 0.0f;
+  switch (S.minFilter) {
+    case Filter::Nearest:
+    case Filter::Linear: return {base, base, 0.0f, S.minFilter == Filter::Linear};
+    case Filter::NearestMipmapNearest:
+    case Filter::LinearMipmapNearest: {
+      const int k = std::max(-int(std::floor(-(lam + 0.5f))) - 1, 0);
+      const int d = std::min(base + k, top);
+      return {d, d, 0.0f, S.minFilter == Filter::LinearMipmapNearest};
+    }
+    case Filter::NearestMipmapLinear:
+    case Filter::LinearMipmapLinear: {
+      const int floorLam = int(std::floor(lam));
+      int d1 = base + floorLam;
+      const float f = d1 >= top ? 0.0f : lam - float(floorLam);
+      d1 = std::min(d1, top);
+      return {d1, std::min(d1 + 1, top), f, S.minFilter == Filter::LinearMipmapLinear};
+    }
+  }
+  return magnified;
+}
+
+// Both quads of the block, each with its own levels, under one filter.
+GLINT_TEXEL_INLINE Vec4v sampleRgba8Quads(const Texture& tex, const Wraps& wraps, Float s, Float t, const QuadLevels& q0,
+                       const QuadLevels& q1, bool linear) {
+  Vec4v a = sampleRgba8(tex, wraps, s, t, 0, q0.level0, q1.level0, linear);
+  if (!(q0.frac > 0.0f) && !(q1.frac > 0.0f)) return a;
+  Vec4v b = sampleRgba8(tex, wraps, s, t, 0, q0.level1, q1.level1, linear);
+  const Float f = simd::select(Mask::firstLanes(kLanes / 2), Float(q0.frac), Float(q1.frac));
+  return a + (b - a) * f;
+}
+
+GLINT_TEXEL_INLINE Vec4v sampleRgba8Implicit(const Texture& tex, const SamplerState& S, const Vec3v& coords, Float bias) {
+  const Float s = texel::sanitize(coords.x), t = texel::sanitize(coords.y);
+  const Wraps wraps{S.wrapS, S.wrapT, S.wrapR};
+  QuadLevels quads[2];
+  if (needsLambda(S)) {
+    const Image& base = tex.level(S.baseLevel, 0);
+    const float w = float(base.width()), h = float(base.height());
+    const int top = tex.topLevel(S);
+    for (int quad = 0; quad < 2; ++quad) {
+      const int l = quad * 4;
+      // quadLambdaBaseDirect and finishLambda for this quad.
+      const float sx = (s[l + 1] - s[l]) * w, sy = (s[l + 2] - s[l]) * w;
+      const float tx = (t[l + 1] - t[l]) * h, ty = (t[l + 2] - t[l]) * h;
+      const float rx = 0.0f + sx * sx + tx * tx, ry = 0.0f + sy * sy + ty * ty;
+      const float lambdaBase = 0.5f * std::log2(std::max(rx, ry));
+      const float x = lambdaBase + S.lodBias + bias[l];
+      float lambda = x > S.minLod ? x : S.minLod;
+      lambda = lambda < S.maxLod ? lambda : S.maxLod;
+      quads[quad] = chooseQuadLevels(S, top, lambda);
+    }
+  } else {
+    quads[0] = quads[1] = chooseQuadLevels(S, S.baseLevel, 0.0f);
+  }
+  if (quads[0].linear == quads[1].linear) return sampleRgba8Quads(tex, wraps, s, t, quads[0], quads[1], quads[0].linear);
+  // The quads disagree on the filter (one magnified, one minified): each samples with its own.
+  const Vec4v a = sampleRgba8Quads(tex, wraps, s, t, quads[0], quads[0], quads[0].linear);
+  const Vec4v b = sampleRgba8Quads(tex, wraps, s, t, quads[1], quads[1], quads[1].linear);
+  return select(Mask::firstLanes(kLanes / 2), a, b);
+}
+
 }  // namespace
 
 CubeFaceCoords selectCubeFace(const Vec3v& direction) {
@@ -616,6 +813,7 @@ CubeFaceCoords selectCubeFace(const Vec3v& direction) {
 
 Vec4v sample(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lodBias) {
   if (!texture.isComplete(sampler)) return incompleteColor();
+  if (takesRgba8Implicit(texture, sampler, lodBias)) return sampleRgba8Implicit(texture, sampler, coords, lodBias);
   Request q = makeRequest(texture, sampler, coords);
   return sampleImplicit(texture, q, coords, lodBias);
 }
