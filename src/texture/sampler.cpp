@@ -7,7 +7,10 @@
 // Speed: everything that depends on the texture (format, dimensionality, filter, wrap, compare)
 // is decided once per call for the whole block; the texel loop is a template per format, and a
 // block whose lanes all read one level of one face takes the one-level path (for RGBA8 and RGB8
-// with a single base pointer). Only the texel loads themselves are per lane.
+// with a single base pointer). Only the texel loads themselves are per lane. 2D RGBA8 textures
+// whose wraps never read the border take the RGBA8 path (sampleRgba8Implicit): LOD, min/mag
+// switch and levels once per quad in scalar code, then whole-texel gathers; it computes exactly
+// what the general path computes (tests/unit/texture_rgba8_path_test.cpp checks bit equality).
 #include <algorithm>
 #include <bit>
 #include <cstring>
