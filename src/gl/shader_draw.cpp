@@ -2,7 +2,7 @@
 // conventional attribute streams here when glUseProgram installed a program. This file maps
 // them, the generic attribute arrays and current values onto the program's attribute
 // locations, writes the built-in uniforms, binds each sampler's texture unit, and issues the
-// DrawCall with the GLSL program instead of the fixed-function one. Also glDrawBuffers.
+// DrawCall with the GLSL program instead of the fixed-function one.
 #include <cstring>
 
 #include "gl/draw.h"
@@ -199,22 +199,9 @@ int queryShaderState(GlContext& c, GLenum pname, double* v) {
     case GL_MAX_TEXTURE_COORDS: v[0] = kMaxTextureCoords; return 1;
     case GL_MAX_VARYING_FLOATS: v[0] = kMaxVaryings; return 1;
     case GL_MAX_VERTEX_UNIFORM_COMPONENTS: case GL_MAX_FRAGMENT_UNIFORM_COMPONENTS: v[0] = 4096; return 1;
-    case GL_MAX_DRAW_BUFFERS: v[0] = kMaxDrawBuffers; return 1;
     case GL_DRAW_BUFFER0: v[0] = c.s.colorBuffer.drawBuffer; return 1;
     default: return queryVertexArrayState(c, pname, v);
   }
 }
 
 }  // namespace glint::gl
-
-using namespace glint::gl;
-
-GLINT_GL_API void GLAPIENTRY glDrawBuffers(GLsizei n, const GLenum* bufs) {
-  immediate([&](GlContext& c) {
-    if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
-    if (n < 0 || n > kMaxDrawBuffers) return setError(c, GL_INVALID_VALUE);
-    if (n == 0 || !bufs) return;
-    glDrawBuffer(bufs[0]);
-  });
-}
-GLINT_GL_ALIAS(glDrawBuffersARB, glDrawBuffers);

@@ -22,7 +22,6 @@ namespace glint::gl {
 inline constexpr int kMaxVertexAttribs = 16;          // GL_MAX_VERTEX_ATTRIBS
 inline constexpr int kMaxTextureImageUnits = kMaxTextureUnits;  // GL_MAX_TEXTURE_IMAGE_UNITS
 inline constexpr int kMaxTextureCoords = 8;           // GL_MAX_TEXTURE_COORDS (gl_TexCoord[], gl_TextureMatrix[])
-inline constexpr int kMaxDrawBuffers = 1;             // GL_MAX_DRAW_BUFFERS
 
 struct ShaderObject {
   GLuint name = 0;
