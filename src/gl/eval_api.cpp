@@ -146,12 +146,12 @@ GLINT_GL_API void GLAPIENTRY glGetMapiv(GLenum target, GLenum query, GLint* v) {
 
 GLINT_GL_API void GLAPIENTRY glEvalCoord1f(GLfloat u) { evalCoord1Cmd(u); }
 GLINT_GL_API void GLAPIENTRY glEvalCoord1d(GLdouble u) { evalCoord1Cmd(float(u)); }
-GLINT_GL_API void GLAPIENTRY glEvalCoord1fv(const GLfloat* u) { evalCoord1Cmd(u[0]); }
-GLINT_GL_API void GLAPIENTRY glEvalCoord1dv(const GLdouble* u) { evalCoord1Cmd(float(u[0])); }
+GLINT_GL_API void GLAPIENTRY glEvalCoord1fv(const GLfloat* u) { if (!currentContext()) return; evalCoord1Cmd(u[0]); }
+GLINT_GL_API void GLAPIENTRY glEvalCoord1dv(const GLdouble* u) { if (!currentContext()) return; evalCoord1Cmd(float(u[0])); }
 GLINT_GL_API void GLAPIENTRY glEvalCoord2f(GLfloat u, GLfloat v) { evalCoord2Cmd(u, v); }
 GLINT_GL_API void GLAPIENTRY glEvalCoord2d(GLdouble u, GLdouble v) { evalCoord2Cmd(float(u), float(v)); }
-GLINT_GL_API void GLAPIENTRY glEvalCoord2fv(const GLfloat* u) { evalCoord2Cmd(u[0], u[1]); }
-GLINT_GL_API void GLAPIENTRY glEvalCoord2dv(const GLdouble* u) { evalCoord2Cmd(float(u[0]), float(u[1])); }
+GLINT_GL_API void GLAPIENTRY glEvalCoord2fv(const GLfloat* u) { if (!currentContext()) return; evalCoord2Cmd(u[0], u[1]); }
+GLINT_GL_API void GLAPIENTRY glEvalCoord2dv(const GLdouble* u) { if (!currentContext()) return; evalCoord2Cmd(float(u[0]), float(u[1])); }
 
 GLINT_GL_API void GLAPIENTRY glMapGrid1f(GLint un, GLfloat u1, GLfloat u2) {
   listable([=](GlContext& c) {

@@ -59,9 +59,9 @@ GLINT_GL_API void GLAPIENTRY glEnd(void) {
   GLINT_GL_API void GLAPIENTRY glVertex2##sfx(T x, T y) { vertex4(f(x), f(y), 0.0f, 1.0f); }             \
   GLINT_GL_API void GLAPIENTRY glVertex3##sfx(T x, T y, T z) { vertex4(f(x), f(y), f(z), 1.0f); }        \
   GLINT_GL_API void GLAPIENTRY glVertex4##sfx(T x, T y, T z, T w) { vertex4(f(x), f(y), f(z), f(w)); }   \
-  GLINT_GL_API void GLAPIENTRY glVertex2##sfx##v(const T* v) { vertex4(f(v[0]), f(v[1]), 0.0f, 1.0f); }  \
-  GLINT_GL_API void GLAPIENTRY glVertex3##sfx##v(const T* v) { vertex4(f(v[0]), f(v[1]), f(v[2]), 1.0f); } \
-  GLINT_GL_API void GLAPIENTRY glVertex4##sfx##v(const T* v) { vertex4(f(v[0]), f(v[1]), f(v[2]), f(v[3])); }
+  GLINT_GL_API void GLAPIENTRY glVertex2##sfx##v(const T* v) { if (!currentContext()) return; vertex4(f(v[0]), f(v[1]), 0.0f, 1.0f); }  \
+  GLINT_GL_API void GLAPIENTRY glVertex3##sfx##v(const T* v) { if (!currentContext()) return; vertex4(f(v[0]), f(v[1]), f(v[2]), 1.0f); } \
+  GLINT_GL_API void GLAPIENTRY glVertex4##sfx##v(const T* v) { if (!currentContext()) return; vertex4(f(v[0]), f(v[1]), f(v[2]), f(v[3])); }
 GLINT_VERTEX(s, GLshort)
 GLINT_VERTEX(i, GLint)
 GLINT_VERTEX(f, GLfloat)
@@ -71,10 +71,10 @@ GLINT_VERTEX(d, GLdouble)
 #define GLINT_COLOR(sfx, T)                                                                                    \
   GLINT_GL_API void GLAPIENTRY glColor3##sfx(T r, T g, T b) { color4(n(r), n(g), n(b), 1.0f); }               \
   GLINT_GL_API void GLAPIENTRY glColor4##sfx(T r, T g, T b, T a) { color4(n(r), n(g), n(b), n(a)); }          \
-  GLINT_GL_API void GLAPIENTRY glColor3##sfx##v(const T* v) { color4(n(v[0]), n(v[1]), n(v[2]), 1.0f); }      \
-  GLINT_GL_API void GLAPIENTRY glColor4##sfx##v(const T* v) { color4(n(v[0]), n(v[1]), n(v[2]), n(v[3])); }   \
+  GLINT_GL_API void GLAPIENTRY glColor3##sfx##v(const T* v) { if (!currentContext()) return; color4(n(v[0]), n(v[1]), n(v[2]), 1.0f); }      \
+  GLINT_GL_API void GLAPIENTRY glColor4##sfx##v(const T* v) { if (!currentContext()) return; color4(n(v[0]), n(v[1]), n(v[2]), n(v[3])); }   \
   GLINT_GL_API void GLAPIENTRY glSecondaryColor3##sfx(T r, T g, T b) { secondaryColor3(n(r), n(g), n(b)); }   \
-  GLINT_GL_API void GLAPIENTRY glSecondaryColor3##sfx##v(const T* v) { secondaryColor3(n(v[0]), n(v[1]), n(v[2])); } \
+  GLINT_GL_API void GLAPIENTRY glSecondaryColor3##sfx##v(const T* v) { if (!currentContext()) return; secondaryColor3(n(v[0]), n(v[1]), n(v[2])); } \
   GLINT_GL_ALIAS(glSecondaryColor3##sfx##EXT, glSecondaryColor3##sfx);                                         \
   GLINT_GL_ALIAS(glSecondaryColor3##sfx##vEXT, glSecondaryColor3##sfx##v);
 GLINT_COLOR(b, GLbyte)
@@ -89,7 +89,7 @@ GLINT_COLOR(ui, GLuint)
 // glNormal3{bsifd}[v]
 #define GLINT_NORMAL(sfx, T)                                                                   \
   GLINT_GL_API void GLAPIENTRY glNormal3##sfx(T x, T y, T z) { normal3(n(x), n(y), n(z)); } \
-  GLINT_GL_API void GLAPIENTRY glNormal3##sfx##v(const T* v) { normal3(n(v[0]), n(v[1]), n(v[2])); }
+  GLINT_GL_API void GLAPIENTRY glNormal3##sfx##v(const T* v) { if (!currentContext()) return; normal3(n(v[0]), n(v[1]), n(v[2])); }
 GLINT_NORMAL(b, GLbyte)
 GLINT_NORMAL(s, GLshort)
 GLINT_NORMAL(i, GLint)
@@ -102,18 +102,18 @@ GLINT_NORMAL(d, GLdouble)
   GLINT_GL_API void GLAPIENTRY glTexCoord2##sfx(T s, T t) { texCoord4(GL_TEXTURE0, f(s), f(t), 0.0f, 1.0f); }     \
   GLINT_GL_API void GLAPIENTRY glTexCoord3##sfx(T s, T t, T r) { texCoord4(GL_TEXTURE0, f(s), f(t), f(r), 1.0f); } \
   GLINT_GL_API void GLAPIENTRY glTexCoord4##sfx(T s, T t, T r, T q) { texCoord4(GL_TEXTURE0, f(s), f(t), f(r), f(q)); } \
-  GLINT_GL_API void GLAPIENTRY glTexCoord1##sfx##v(const T* v) { texCoord4(GL_TEXTURE0, f(v[0]), 0.0f, 0.0f, 1.0f); } \
-  GLINT_GL_API void GLAPIENTRY glTexCoord2##sfx##v(const T* v) { texCoord4(GL_TEXTURE0, f(v[0]), f(v[1]), 0.0f, 1.0f); } \
-  GLINT_GL_API void GLAPIENTRY glTexCoord3##sfx##v(const T* v) { texCoord4(GL_TEXTURE0, f(v[0]), f(v[1]), f(v[2]), 1.0f); } \
-  GLINT_GL_API void GLAPIENTRY glTexCoord4##sfx##v(const T* v) { texCoord4(GL_TEXTURE0, f(v[0]), f(v[1]), f(v[2]), f(v[3])); } \
+  GLINT_GL_API void GLAPIENTRY glTexCoord1##sfx##v(const T* v) { if (!currentContext()) return; texCoord4(GL_TEXTURE0, f(v[0]), 0.0f, 0.0f, 1.0f); } \
+  GLINT_GL_API void GLAPIENTRY glTexCoord2##sfx##v(const T* v) { if (!currentContext()) return; texCoord4(GL_TEXTURE0, f(v[0]), f(v[1]), 0.0f, 1.0f); } \
+  GLINT_GL_API void GLAPIENTRY glTexCoord3##sfx##v(const T* v) { if (!currentContext()) return; texCoord4(GL_TEXTURE0, f(v[0]), f(v[1]), f(v[2]), 1.0f); } \
+  GLINT_GL_API void GLAPIENTRY glTexCoord4##sfx##v(const T* v) { if (!currentContext()) return; texCoord4(GL_TEXTURE0, f(v[0]), f(v[1]), f(v[2]), f(v[3])); } \
   GLINT_GL_API void GLAPIENTRY glMultiTexCoord1##sfx(GLenum u, T s) { texCoord4(u, f(s), 0.0f, 0.0f, 1.0f); }    \
   GLINT_GL_API void GLAPIENTRY glMultiTexCoord2##sfx(GLenum u, T s, T t) { texCoord4(u, f(s), f(t), 0.0f, 1.0f); } \
   GLINT_GL_API void GLAPIENTRY glMultiTexCoord3##sfx(GLenum u, T s, T t, T r) { texCoord4(u, f(s), f(t), f(r), 1.0f); } \
   GLINT_GL_API void GLAPIENTRY glMultiTexCoord4##sfx(GLenum u, T s, T t, T r, T q) { texCoord4(u, f(s), f(t), f(r), f(q)); } \
-  GLINT_GL_API void GLAPIENTRY glMultiTexCoord1##sfx##v(GLenum u, const T* v) { texCoord4(u, f(v[0]), 0.0f, 0.0f, 1.0f); } \
-  GLINT_GL_API void GLAPIENTRY glMultiTexCoord2##sfx##v(GLenum u, const T* v) { texCoord4(u, f(v[0]), f(v[1]), 0.0f, 1.0f); } \
-  GLINT_GL_API void GLAPIENTRY glMultiTexCoord3##sfx##v(GLenum u, const T* v) { texCoord4(u, f(v[0]), f(v[1]), f(v[2]), 1.0f); } \
-  GLINT_GL_API void GLAPIENTRY glMultiTexCoord4##sfx##v(GLenum u, const T* v) { texCoord4(u, f(v[0]), f(v[1]), f(v[2]), f(v[3])); } \
+  GLINT_GL_API void GLAPIENTRY glMultiTexCoord1##sfx##v(GLenum u, const T* v) { if (!currentContext()) return; texCoord4(u, f(v[0]), 0.0f, 0.0f, 1.0f); } \
+  GLINT_GL_API void GLAPIENTRY glMultiTexCoord2##sfx##v(GLenum u, const T* v) { if (!currentContext()) return; texCoord4(u, f(v[0]), f(v[1]), 0.0f, 1.0f); } \
+  GLINT_GL_API void GLAPIENTRY glMultiTexCoord3##sfx##v(GLenum u, const T* v) { if (!currentContext()) return; texCoord4(u, f(v[0]), f(v[1]), f(v[2]), 1.0f); } \
+  GLINT_GL_API void GLAPIENTRY glMultiTexCoord4##sfx##v(GLenum u, const T* v) { if (!currentContext()) return; texCoord4(u, f(v[0]), f(v[1]), f(v[2]), f(v[3])); } \
   GLINT_GL_ALIAS(glMultiTexCoord1##sfx##ARB, glMultiTexCoord1##sfx);                                              \
   GLINT_GL_ALIAS(glMultiTexCoord2##sfx##ARB, glMultiTexCoord2##sfx);                                              \
   GLINT_GL_ALIAS(glMultiTexCoord3##sfx##ARB, glMultiTexCoord3##sfx);                                              \
@@ -130,8 +130,8 @@ GLINT_TEXCOORD(d, GLdouble)
 // glFogCoord{fd}[v] (+ EXT names)
 GLINT_GL_API void GLAPIENTRY glFogCoordf(GLfloat c) { fogCoord(c); }
 GLINT_GL_API void GLAPIENTRY glFogCoordd(GLdouble c) { fogCoord(float(c)); }
-GLINT_GL_API void GLAPIENTRY glFogCoordfv(const GLfloat* c) { fogCoord(c[0]); }
-GLINT_GL_API void GLAPIENTRY glFogCoorddv(const GLdouble* c) { fogCoord(float(c[0])); }
+GLINT_GL_API void GLAPIENTRY glFogCoordfv(const GLfloat* c) { if (!currentContext()) return; fogCoord(c[0]); }
+GLINT_GL_API void GLAPIENTRY glFogCoorddv(const GLdouble* c) { if (!currentContext()) return; fogCoord(float(c[0])); }
 GLINT_GL_ALIAS(glFogCoordfEXT, glFogCoordf);
 GLINT_GL_ALIAS(glFogCoorddEXT, glFogCoordd);
 GLINT_GL_ALIAS(glFogCoordfvEXT, glFogCoordfv);
@@ -140,7 +140,7 @@ GLINT_GL_ALIAS(glFogCoorddvEXT, glFogCoorddv);
 // glIndex{sifd ub}[v]: stored only (glint contexts are RGBA).
 #define GLINT_INDEX(sfx, T)                                               \
   GLINT_GL_API void GLAPIENTRY glIndex##sfx(T c) { index1(f(c)); } \
-  GLINT_GL_API void GLAPIENTRY glIndex##sfx##v(const T* c) { index1(f(c[0])); }
+  GLINT_GL_API void GLAPIENTRY glIndex##sfx##v(const T* c) { if (!currentContext()) return; index1(f(c[0])); }
 GLINT_INDEX(s, GLshort)
 GLINT_INDEX(i, GLint)
 GLINT_INDEX(f, GLfloat)
@@ -150,7 +150,7 @@ GLINT_INDEX(ub, GLubyte)
 GLINT_GL_API void GLAPIENTRY glEdgeFlag(GLboolean flag) {
   listable([=](GlContext& c) { c.s.current.edgeFlag = flag != GL_FALSE; });
 }
-GLINT_GL_API void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) { glEdgeFlag(flag[0]); }
+GLINT_GL_API void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) { if (!currentContext()) return; glEdgeFlag(flag[0]); }
 
 // glRect{sifd}[v]: section 2.10, a glBegin(GL_POLYGON) of the four corners at z = 0.
 namespace {
@@ -168,7 +168,7 @@ void rect(float x1, float y1, float x2, float y2) {
 }  // namespace
 #define GLINT_RECT(sfx, T)                                                                               \
   GLINT_GL_API void GLAPIENTRY glRect##sfx(T x1, T y1, T x2, T y2) { rect(f(x1), f(y1), f(x2), f(y2)); } \
-  GLINT_GL_API void GLAPIENTRY glRect##sfx##v(const T* a, const T* b) { rect(f(a[0]), f(a[1]), f(b[0]), f(b[1])); }
+  GLINT_GL_API void GLAPIENTRY glRect##sfx##v(const T* a, const T* b) { if (!currentContext()) return; rect(f(a[0]), f(a[1]), f(b[0]), f(b[1])); }
 GLINT_RECT(s, GLshort)
 GLINT_RECT(i, GLint)
 GLINT_RECT(f, GLfloat)

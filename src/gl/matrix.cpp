@@ -57,14 +57,14 @@ GLINT_GL_API void GLAPIENTRY glMatrixMode(GLenum mode) {
   });
 }
 GLINT_GL_API void GLAPIENTRY glLoadIdentity(void) { loadMatrix(Mat4::identity()); }
-GLINT_GL_API void GLAPIENTRY glLoadMatrixf(const GLfloat* m) { loadMatrix(fromColumns(m)); }
-GLINT_GL_API void GLAPIENTRY glLoadMatrixd(const GLdouble* m) { loadMatrix(fromColumns(m)); }
-GLINT_GL_API void GLAPIENTRY glMultMatrixf(const GLfloat* m) { multMatrix(fromColumns(m)); }
-GLINT_GL_API void GLAPIENTRY glMultMatrixd(const GLdouble* m) { multMatrix(fromColumns(m)); }
-GLINT_GL_API void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) { loadMatrix(fromRows(m)); }
-GLINT_GL_API void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) { loadMatrix(fromRows(m)); }
-GLINT_GL_API void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) { multMatrix(fromRows(m)); }
-GLINT_GL_API void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) { multMatrix(fromRows(m)); }
+GLINT_GL_API void GLAPIENTRY glLoadMatrixf(const GLfloat* m) { if (!currentContext()) return; loadMatrix(fromColumns(m)); }
+GLINT_GL_API void GLAPIENTRY glLoadMatrixd(const GLdouble* m) { if (!currentContext()) return; loadMatrix(fromColumns(m)); }
+GLINT_GL_API void GLAPIENTRY glMultMatrixf(const GLfloat* m) { if (!currentContext()) return; multMatrix(fromColumns(m)); }
+GLINT_GL_API void GLAPIENTRY glMultMatrixd(const GLdouble* m) { if (!currentContext()) return; multMatrix(fromColumns(m)); }
+GLINT_GL_API void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) { if (!currentContext()) return; loadMatrix(fromRows(m)); }
+GLINT_GL_API void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) { if (!currentContext()) return; loadMatrix(fromRows(m)); }
+GLINT_GL_API void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) { if (!currentContext()) return; multMatrix(fromRows(m)); }
+GLINT_GL_API void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) { if (!currentContext()) return; multMatrix(fromRows(m)); }
 GLINT_GL_ALIAS(glLoadTransposeMatrixfARB, glLoadTransposeMatrixf);
 GLINT_GL_ALIAS(glLoadTransposeMatrixdARB, glLoadTransposeMatrixd);
 GLINT_GL_ALIAS(glMultTransposeMatrixfARB, glMultTransposeMatrixf);

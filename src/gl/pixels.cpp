@@ -500,11 +500,13 @@ GLINT_GL_API void GLAPIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor) {
   GLINT_GL_API void GLAPIENTRY glRasterPos4##sfx(T x, T y, T z, T w) {                                           \
     rasterPos(float(x), float(y), float(z), float(w));                                                           \
   }                                                                                                              \
-  GLINT_GL_API void GLAPIENTRY glRasterPos2##sfx##v(const T* v) { rasterPos(float(v[0]), float(v[1]), 0.0f, 1.0f); } \
+  GLINT_GL_API void GLAPIENTRY glRasterPos2##sfx##v(const T* v) { if (!currentContext()) return; rasterPos(float(v[0]), float(v[1]), 0.0f, 1.0f); } \
   GLINT_GL_API void GLAPIENTRY glRasterPos3##sfx##v(const T* v) {                                                \
+    if (!currentContext()) return; \
     rasterPos(float(v[0]), float(v[1]), float(v[2]), 1.0f);                                                      \
   }                                                                                                              \
   GLINT_GL_API void GLAPIENTRY glRasterPos4##sfx##v(const T* v) {                                                \
+    if (!currentContext()) return; \
     rasterPos(float(v[0]), float(v[1]), float(v[2]), float(v[3]));                                               \
   }
 GLINT_RASTER_POS(s, GLshort)
@@ -517,8 +519,9 @@ GLINT_RASTER_POS(d, GLdouble)
 #define GLINT_WINDOW_POS_NAMED(sfx, T, ext)                                                                     \
   GLINT_GL_API void GLAPIENTRY glWindowPos2##sfx##ext(T x, T y) { windowPos(float(x), float(y), 0.0f); }          \
   GLINT_GL_API void GLAPIENTRY glWindowPos3##sfx##ext(T x, T y, T z) { windowPos(float(x), float(y), float(z)); } \
-  GLINT_GL_API void GLAPIENTRY glWindowPos2##sfx##v##ext(const T* v) { windowPos(float(v[0]), float(v[1]), 0.0f); } \
+  GLINT_GL_API void GLAPIENTRY glWindowPos2##sfx##v##ext(const T* v) { if (!currentContext()) return; windowPos(float(v[0]), float(v[1]), 0.0f); } \
   GLINT_GL_API void GLAPIENTRY glWindowPos3##sfx##v##ext(const T* v) {                                           \
+    if (!currentContext()) return; \
     windowPos(float(v[0]), float(v[1]), float(v[2]));                                                            \
   }
 #define GLINT_WINDOW_POS(sfx, T)         \

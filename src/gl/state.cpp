@@ -488,6 +488,7 @@ int pointParameterCount(GLenum pname) { return pname == GL_POINT_DISTANCE_ATTENU
 }  // namespace
 
 GLINT_GL_API void GLAPIENTRY glPointParameterfv(GLenum pname, const GLfloat* params) {
+  if (!currentContext()) return;
   std::array<float, 3> v{};
   for (int i = 0; i < pointParameterCount(pname); ++i) v[i] = params[i];
   listable([=](GlContext& c) { pointParameter(c, pname, v.data()); });
@@ -500,6 +501,7 @@ GLINT_GL_API void GLAPIENTRY glPointParameterf(GLenum pname, GLfloat param) {
   glPointParameterfv(pname, &param);
 }
 GLINT_GL_API void GLAPIENTRY glPointParameteriv(GLenum pname, const GLint* params) {
+  if (!currentContext()) return;
   float v[3] = {};
   for (int i = 0; i < pointParameterCount(pname); ++i) v[i] = float(params[i]);
   glPointParameterfv(pname, v);
@@ -905,11 +907,13 @@ int fogParamCount(GLenum pname) { return pname == GL_FOG_COLOR ? 4 : 1; }
 }  // namespace
 
 GLINT_GL_API void GLAPIENTRY glFogfv(GLenum pname, const GLfloat* params) {
+  if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < fogParamCount(pname); ++i) v[i] = params[i];
   listable([=](GlContext& c) { fog(c, pname, v.data()); });
 }
 GLINT_GL_API void GLAPIENTRY glFogiv(GLenum pname, const GLint* params) {
+  if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < fogParamCount(pname); ++i) v[i] = pname == GL_FOG_COLOR ? normalizedFrom(params[i]) : float(params[i]);
   listable([=](GlContext& c) { fog(c, pname, v.data()); });
@@ -924,6 +928,7 @@ GLINT_GL_API void GLAPIENTRY glFogi(GLenum pname, GLint param) { glFogf(pname, f
 // Clip planes (section 2.12): stored in eye space, p_eye = p * inverse(modelview).
 
 GLINT_GL_API void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation) {
+  if (!currentContext()) return;
   Vec4 p{float(equation[0]), float(equation[1]), float(equation[2]), float(equation[3])};
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;

@@ -659,11 +659,13 @@ void texParameter(GlContext& c, GLenum target, GLenum pname, const float* v) {
 }  // namespace
 
 GLINT_GL_API void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
+  if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < texParamCount(pname); ++i) v[i] = params[i];
   listable([=](GlContext& c) { texParameter(c, target, pname, v.data()); });
 }
 GLINT_GL_API void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
+  if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < texParamCount(pname); ++i)
     v[i] = pname == GL_TEXTURE_BORDER_COLOR ? normalizedFrom(params[i]) : float(params[i]);
@@ -863,11 +865,13 @@ int texGenCount(GLenum pname) { return pname == GL_TEXTURE_GEN_MODE ? 1 : 4; }
 }  // namespace
 
 GLINT_GL_API void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
+  if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < texEnvCount(pname); ++i) v[i] = params[i];
   listable([=](GlContext& c) { texEnv(c, target, pname, v.data()); });
 }
 GLINT_GL_API void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
+  if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < texEnvCount(pname); ++i) v[i] = pname == GL_TEXTURE_ENV_COLOR ? normalizedFrom(params[i]) : float(params[i]);
   listable([=](GlContext& c) { texEnv(c, target, pname, v.data()); });
@@ -915,16 +919,19 @@ GLINT_GL_API void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint* p
 }
 
 GLINT_GL_API void GLAPIENTRY glTexGenfv(GLenum coord, GLenum pname, const GLfloat* params) {
+  if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < texGenCount(pname); ++i) v[i] = params[i];
   listable([=](GlContext& c) { texGen(c, coord, pname, v.data()); });
 }
 GLINT_GL_API void GLAPIENTRY glTexGendv(GLenum coord, GLenum pname, const GLdouble* params) {
+  if (!currentContext()) return;
   float v[4] = {};
   for (int i = 0; i < texGenCount(pname); ++i) v[i] = float(params[i]);
   glTexGenfv(coord, pname, v);
 }
 GLINT_GL_API void GLAPIENTRY glTexGeniv(GLenum coord, GLenum pname, const GLint* params) {
+  if (!currentContext()) return;
   float v[4] = {};
   for (int i = 0; i < texGenCount(pname); ++i) v[i] = float(params[i]);
   glTexGenfv(coord, pname, v);
@@ -937,26 +944,30 @@ GLINT_GL_API void GLAPIENTRY glTexGenf(GLenum coord, GLenum pname, GLfloat param
 GLINT_GL_API void GLAPIENTRY glTexGend(GLenum coord, GLenum pname, GLdouble param) { glTexGenf(coord, pname, float(param)); }
 GLINT_GL_API void GLAPIENTRY glTexGeni(GLenum coord, GLenum pname, GLint param) { glTexGenf(coord, pname, float(param)); }
 
-GLINT_GL_API void GLAPIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble* params) {
+namespace {
+// glGetTexGen{dfi}v: writes `params` only when the query succeeds (an error changes nothing).
+template <class T, class Convert>
+void getTexGen(GLenum coord, GLenum pname, T* params, Convert convert) {
   immediate([&](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (coord < GL_S || coord > GL_Q) return setError(c, GL_INVALID_ENUM);
     const TexGenCoord& g = c.s.texture.unit[c.s.texture.activeUnit].gen[coord - GL_S];
     switch (pname) {
-      case GL_TEXTURE_GEN_MODE: *params = g.mode; break;
-      case GL_OBJECT_PLANE: for (int i = 0; i < 4; ++i) params[i] = g.objectPlane[i]; break;
-      case GL_EYE_PLANE: for (int i = 0; i < 4; ++i) params[i] = g.eyePlane[i]; break;
+      case GL_TEXTURE_GEN_MODE: *params = convert(double(g.mode)); break;
+      case GL_OBJECT_PLANE: for (int i = 0; i < 4; ++i) params[i] = convert(double(g.objectPlane[i])); break;
+      case GL_EYE_PLANE: for (int i = 0; i < 4; ++i) params[i] = convert(double(g.eyePlane[i])); break;
       default: setError(c, GL_INVALID_ENUM);
     }
   });
 }
+}  // namespace
+
+GLINT_GL_API void GLAPIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble* params) {
+  getTexGen(coord, pname, params, [](double v) { return v; });
+}
 GLINT_GL_API void GLAPIENTRY glGetTexGenfv(GLenum coord, GLenum pname, GLfloat* params) {
-  GLdouble v[4] = {};
-  glGetTexGendv(coord, pname, v);
-  for (int i = 0; i < texGenCount(pname); ++i) params[i] = float(v[i]);
+  getTexGen(coord, pname, params, [](double v) { return float(v); });
 }
 GLINT_GL_API void GLAPIENTRY glGetTexGeniv(GLenum coord, GLenum pname, GLint* params) {
-  GLdouble v[4] = {};
-  glGetTexGendv(coord, pname, v);
-  for (int i = 0; i < texGenCount(pname); ++i) params[i] = GLint(std::lround(v[i]));
+  getTexGen(coord, pname, params, [](double v) { return GLint(std::lround(v)); });
 }

@@ -24,3 +24,20 @@ if(GLINT_ROBUSTNESS_TESTS)
   gtest_discover_tests(glint_robustness_tests TEST_PREFIX robustness.
     PROPERTIES LABELS robustness TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endif()
+
+# The drop-in under several threads and without a context (programs linked to libOSMesa.so.8).
+if(TARGET glint_gl)
+  find_path(GLINT_ROBUSTNESS_OSMESA_INCLUDE GL/osmesa.h)
+  add_executable(glint_gl_threads gl_threads.cpp)
+  target_include_directories(glint_gl_threads PRIVATE ${GLINT_ROBUSTNESS_OSMESA_INCLUDE})
+  target_link_libraries(glint_gl_threads PRIVATE glint_gl Threads::Threads glint_warnings)
+  add_test(NAME robustness.gl.threads COMMAND glint_gl_threads 4 100)
+  set_tests_properties(robustness.gl.threads PROPERTIES LABELS robustness TIMEOUT 600)
+
+  add_executable(glint_gl_no_context gl_no_context.cpp)
+  target_include_directories(glint_gl_no_context PRIVATE ${GLINT_ROBUSTNESS_OSMESA_INCLUDE})
+  target_link_libraries(glint_gl_no_context PRIVATE ${CMAKE_DL_LIBS} glint_warnings)
+  add_dependencies(glint_gl_no_context glint_gl)
+  add_test(NAME robustness.gl.no_context COMMAND glint_gl_no_context $<TARGET_FILE:glint_gl>)
+  set_tests_properties(robustness.gl.no_context PROPERTIES LABELS robustness TIMEOUT 120)
+endif()
