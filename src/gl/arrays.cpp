@@ -105,7 +105,11 @@ void expandArrays(const GlContext& c, const std::vector<uint32_t>& elements, Ver
   }
 }
 
-uint32_t readIndex(GLenum type, const void* indices, size_t i) {
+// Index i of `indices`; 0 past `indexBytes` (robust buffer access: indices past the end of the
+// element array buffer read as zero).
+uint32_t readIndex(GLenum type, const void* indices, size_t i, size_t indexBytes) {
+  size_t size = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+  if (i >= indexBytes / size) return 0;
   switch (type) {
     case GL_UNSIGNED_BYTE: return static_cast<const GLubyte*>(indices)[i];
     case GL_UNSIGNED_SHORT: return static_cast<const GLushort*>(indices)[i];
@@ -118,13 +122,20 @@ bool validMode(GLenum mode) { return mode <= GL_POLYGON; }
 // Large enough for any element of a 32-bit index at any int stride, small enough not to overflow.
 constexpr size_t kUnboundedClientBytes = size_t(1) << 62;
 
-// Draws elements [first, first+count) or the given indices from the current arrays.
+// The most vertices one glDrawArrays / glDrawElements may name. A larger count is refused with
+// GL_OUT_OF_MEMORY (section 2.5: the command is ignored) rather than allocating its expanded
+// vertices (display lists, feedback) or streaming billions of them.
+constexpr uint32_t kMaxDrawVertices = uint32_t(1) << 24;
+
+// Draws elements [first, first+count) or the given indices from the current arrays; indices
+// readable in [indices, indices + indexBytes), zero beyond.
 void drawArraysNow(GlContext& c, GLenum mode, uint32_t first, uint32_t count, GLenum indexType,
-                   const void* indices) {
+                   const void* indices, size_t indexBytes = kUnboundedClientBytes) {
+  if (count > kMaxDrawVertices) return setError(c, GL_OUT_OF_MEMORY);
   if (!c.client.arrays.vertex.enabled || count == 0) return;
   if (c.compilingList || c.feedback.renderMode != GL_RENDER) {
     std::vector<uint32_t> elements(count);
-    for (uint32_t i = 0; i < count; ++i) elements[i] = indices ? readIndex(indexType, indices, i) : first + i;
+    for (uint32_t i = 0; i < count; ++i) elements[i] = indices ? readIndex(indexType, indices, i, indexBytes) : first + i;
     auto batch = std::make_shared<VertexBatch>();
     expandArrays(c, elements, *batch);
     auto draw = [batch, mode](GlContext& cc) {
@@ -170,19 +181,29 @@ void drawArraysNow(GlContext& c, GLenum mode, uint32_t first, uint32_t count, GL
   in.type = indexType == GL_UNSIGNED_BYTE    ? glint::IndexType::UInt8
             : indexType == GL_UNSIGNED_SHORT ? glint::IndexType::UInt16
                                              : glint::IndexType::UInt32;
-  in.sizeBytes = size_t(count) * (indexType == GL_UNSIGNED_BYTE ? 1 : indexType == GL_UNSIGNED_SHORT ? 2 : 4);
+  in.sizeBytes = std::min(indexBytes, size_t(count) * (indexType == GL_UNSIGNED_BYTE ? 1 : indexType == GL_UNSIGNED_SHORT ? 2 : 4));
   drawAttributes(c, mode, attribs, 0, count, &in);
 }
 
-// Resolves glDrawElements' index pointer (an offset into the element array buffer when bound).
-const void* elementPointer(GlContext& c, const void* indices, size_t bytes, bool* ok) {
+// Resolves glDrawElements' index pointer (an offset into the element array buffer when bound) and
+// how many bytes of indices may be read there: the rest of the buffer object (indices past its
+// end read as zero, as with robust buffer access), unbounded for client memory. A mapped buffer
+// is INVALID_OPERATION (*ok false).
+const void* elementPointer(GlContext& c, const void* indices, size_t* readableBytes, bool* ok) {
   *ok = true;
+  *readableBytes = kUnboundedClientBytes;
   if (auto& eb = c.client.arrays.elementArrayBuffer) {
-    size_t offset = reinterpret_cast<uintptr_t>(indices);
-    if (offset + bytes > eb->data.size() || eb->mapped) {
+    if (eb->mapped) {
       *ok = false;
       return nullptr;
     }
+    size_t offset = reinterpret_cast<uintptr_t>(indices);
+    if (offset >= eb->data.size()) {
+      static constexpr GLuint kNoIndices = 0;  // any non-null pointer: nothing is read from it
+      *readableBytes = 0;
+      return &kNoIndices;
+    }
+    *readableBytes = eb->data.size() - offset;
     return eb->data.data() + offset;
   }
   return indices;
@@ -195,11 +216,11 @@ void drawElements(GlContext& c, GLenum mode, GLsizei count, GLenum type, const v
   if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT) return setError(c, GL_INVALID_ENUM);
   if (count == 0) return;
   bool ok;
-  size_t bytes = size_t(count) * (type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4);
-  const void* p = elementPointer(c, indices, bytes, &ok);
+  size_t readableBytes = 0;
+  const void* p = elementPointer(c, indices, &readableBytes, &ok);
   if (!ok) return setError(c, GL_INVALID_OPERATION);
   if (!p) return;
-  drawArraysNow(c, mode, 0, uint32_t(count), type, p);
+  drawArraysNow(c, mode, 0, uint32_t(count), type, p, readableBytes);
 }
 
 void setPointer(GlContext& c, ClientArray& a, int size, GLenum type, GLsizei stride, const void* pointer,
@@ -496,6 +517,10 @@ GLINT_GL_API void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const 
       default: return setError(c, GL_INVALID_ENUM);
     }
     if (!*binding) return setError(c, GL_INVALID_OPERATION);
+    // glint's limit on one buffer object: larger stores are refused as out of memory up front
+    // (with overcommit a huge allocation may "succeed" and fail only when touched).
+    constexpr GLsizeiptr kMaxBufferBytes = GLsizeiptr(1) << 31;
+    if (size > kMaxBufferBytes) return setError(c, GL_OUT_OF_MEMORY);
     flushRendering(c);
     BufferObject& b = **binding;
     try {

@@ -199,8 +199,10 @@ void texSubImage(GlContext& c, int dims, GLenum target, GLint level, GLint xoff,
   if (dims < 2) yoff = 0, h = 1;
   if (dims < 3) zoff = 0, d = 1;
   int b = info.border;
-  if (w < 0 || h < 0 || d < 0 || xoff < -b || xoff + w > info.width - b || (dims >= 2 && (yoff < -b || yoff + h > info.height - b)) ||
-      (dims >= 3 && (zoff < -b || zoff + d > info.depth - b)))
+  // 64-bit sums: an offset near INT_MAX plus the width must not wrap around into the level.
+  if (w < 0 || h < 0 || d < 0 || xoff < -b || int64_t(xoff) + w > info.width - b ||
+      (dims >= 2 && (yoff < -b || int64_t(yoff) + h > info.height - b)) ||
+      (dims >= 3 && (zoff < -b || int64_t(zoff) + d > info.depth - b)))
     return setError(c, GL_INVALID_VALUE);
   if ((baseInternalFormat(info.internalFormat) == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT))
     return setError(c, GL_INVALID_OPERATION);

@@ -34,6 +34,12 @@ if(TARGET glint_gl)
   add_test(NAME robustness.gl.threads COMMAND glint_gl_threads 4 100)
   set_tests_properties(robustness.gl.threads PROPERTIES LABELS robustness TIMEOUT 600)
 
+  add_executable(glint_gl_limits gl_limits.cpp)
+  target_include_directories(glint_gl_limits PRIVATE ${GLINT_ROBUSTNESS_OSMESA_INCLUDE})
+  target_link_libraries(glint_gl_limits PRIVATE glint_gl glint_warnings)
+  add_test(NAME robustness.gl.limits COMMAND glint_gl_limits)
+  set_tests_properties(robustness.gl.limits PROPERTIES LABELS robustness TIMEOUT 300)
+
   add_executable(glint_gl_no_context gl_no_context.cpp)
   target_include_directories(glint_gl_no_context PRIVATE ${GLINT_ROBUSTNESS_OSMESA_INCLUDE})
   target_link_libraries(glint_gl_no_context PRIVATE ${CMAKE_DL_LIBS} glint_warnings)
