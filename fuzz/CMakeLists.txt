@@ -45,6 +45,22 @@ if(GLINT_FUZZ)
     add_dependencies(fuzz_gl glint_gl_fuzz)
   endif()
   add_dependencies(glint_fuzzers fuzz_gl)
+
+  # The drop-in's robustness probes (tests/robustness/gl_*.cpp) linked to the same instrumented
+  # library, so `make test` runs them under ASan + UBSan at no extra build of glint (ctest
+  # sanitize.asan.*, registered by tests/robustness/CMakeLists.txt).
+  if(TARGET glint_gl)
+    find_path(probeOsmesaInclude GL/osmesa.h)
+    foreach(p threads limits no_context)
+      add_executable(probe_gl_${p} ${PROJECT_SOURCE_DIR}/tests/robustness/gl_${p}.cpp)
+      target_include_directories(probe_gl_${p} PRIVATE ${probeOsmesaInclude})
+      target_link_libraries(probe_gl_${p} PRIVATE Threads::Threads ${CMAKE_DL_LIBS} glint_warnings)
+      if(NOT p STREQUAL "no_context")
+        target_link_libraries(probe_gl_${p} PRIVATE glint_gl_fuzz)
+      endif()
+      add_dependencies(glint_fuzzers probe_gl_${p})
+    endforeach()
+  endif()
   return()
 endif()
 
@@ -81,3 +97,16 @@ foreach(t ${fuzzTargets})
   math(EXPR fuzzTimeout "${GLINT_FUZZ_SECONDS} * 3 + 120")
   set_tests_properties(fuzz.${t} PROPERTIES FIXTURES_REQUIRED glint_fuzzers LABELS fuzz TIMEOUT ${fuzzTimeout})
 endforeach()
+
+# The drop-in's robustness probes under ASan + UBSan, built by the same fixture (label sanitize).
+if(TARGET glint_gl)
+  set(probeEnv "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1" "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
+    "GLINT_THREADS=4")
+  add_test(NAME sanitize.asan.gl_threads COMMAND ${fuzzBuild}/bin/probe_gl_threads 4 24)
+  add_test(NAME sanitize.asan.gl_limits COMMAND ${fuzzBuild}/bin/probe_gl_limits)
+  add_test(NAME sanitize.asan.gl_no_context COMMAND ${fuzzBuild}/bin/probe_gl_no_context ${fuzzBuild}/lib/libglint_gl_fuzz.so)
+  foreach(t gl_threads gl_limits gl_no_context)
+    set_tests_properties(sanitize.asan.${t} PROPERTIES FIXTURES_REQUIRED glint_fuzzers LABELS sanitize
+      ENVIRONMENT "${probeEnv}" TIMEOUT 600)
+  endforeach()
+endif()

@@ -47,3 +47,24 @@ if(TARGET glint_gl)
   add_test(NAME robustness.gl.no_context COMMAND glint_gl_no_context $<TARGET_FILE:glint_gl>)
   set_tests_properties(robustness.gl.no_context PROPERTIES LABELS robustness TIMEOUT 120)
 endif()
+
+# `make test`'s ThreadSanitizer subset (label sanitize): a second build of glint, the drop-in and
+# the probes with -fsanitize=thread in <build>/tsan (fixture sanitize.tsan.build), then several
+# contexts on several threads, each with 4 rasterizer workers, and the geometry probes at 4
+# workers. The whole suite under both sanitizers is `make test-sanitize`. Not registered inside a
+# sanitizer build itself.
+# clang, as for the fuzzers: GCC 12 with sanitizers needs many CPU-minutes for src/texture/sampler.cpp.
+find_program(GLINT_TSAN_CXX NAMES clang++-14 clang++)
+find_program(GLINT_TSAN_C NAMES clang-14 clang)
+if(TARGET glint_gl AND NOT GLINT_SANITIZE AND GLINT_TSAN_CXX AND GLINT_TSAN_C)
+  set(tsanBuild ${CMAKE_BINARY_DIR}/tsan)
+  add_test(NAME sanitize.tsan.build
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${tsanBuild}
+      -DCXX=${GLINT_TSAN_CXX} -DC=${GLINT_TSAN_C} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_tsan.cmake)
+  set_tests_properties(sanitize.tsan.build PROPERTIES FIXTURES_SETUP glint_tsan LABELS sanitize TIMEOUT 1500)
+  add_test(NAME sanitize.tsan.gl_threads COMMAND ${tsanBuild}/bin/glint_gl_threads 4 24)
+  add_test(NAME sanitize.tsan.geometry_probes COMMAND ${tsanBuild}/bin/glint_robustness_tests)
+  set_tests_properties(sanitize.tsan.gl_threads sanitize.tsan.geometry_probes PROPERTIES
+    FIXTURES_REQUIRED glint_tsan LABELS sanitize TIMEOUT 900
+    ENVIRONMENT "GLINT_THREADS=4;TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
+endif()

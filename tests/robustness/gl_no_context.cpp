@@ -60,6 +60,14 @@ std::vector<std::string> exportedGlFunctions(const char* path) {
   return names;
 }
 
+// The deliberate type pun of the calls is exempt from clang's -fsanitize=function check.
+#if defined(__clang__)
+__attribute__((no_sanitize("function")))
+#endif
+void callWithZeros(AnyGlFunction f) {
+  f(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+}
+
 template <class F>
 F symbol(void* lib, const char* name) {
   return reinterpret_cast<F>(dlsym(lib, name));
@@ -106,7 +114,7 @@ int main(int argc, char** argv) {
         std::fflush(nullptr);
         pid_t child = fork();
         if (child == 0) {
-          f(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+          callWithZeros(f);
           _exit(getCurrent() == nullptr ? 0 : 3);
         }
         int status = 0;
@@ -118,7 +126,7 @@ int main(int argc, char** argv) {
         }
         continue;
       }
-      f(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+      callWithZeros(f);
       if (getCurrent() != nullptr) {
         std::fprintf(stderr, "gl_no_context: %s (%s) made a context current\n", name.c_str(), when);
         ++failures;
