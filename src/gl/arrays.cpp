@@ -131,8 +131,8 @@ constexpr uint32_t kMaxDrawVertices = uint32_t(1) << 24;
 // readable in [indices, indices + indexBytes), zero beyond.
 void drawArraysNow(GlContext& c, GLenum mode, uint32_t first, uint32_t count, GLenum indexType,
                    const void* indices, size_t indexBytes = kUnboundedClientBytes) {
-  if (count > kMaxDrawVertices) return setError(c, GL_OUT_OF_MEMORY);
   if (!c.client.arrays.vertex.enabled || count == 0) return;
+  if (count > kMaxDrawVertices) return setError(c, GL_OUT_OF_MEMORY);
   if (c.compilingList || c.feedback.renderMode != GL_RENDER) {
     std::vector<uint32_t> elements(count);
     for (uint32_t i = 0; i < count; ++i) elements[i] = indices ? readIndex(indexType, indices, i, indexBytes) : first + i;

@@ -2,8 +2,8 @@
 # one ctest test per probe) and geometry through the C++ API (*_test.cpp, one gtest binary).
 # Hangs are caught by ctest TIMEOUT properties, never by wall-clock asserts.
 set(GLINT_CLI_PROBES
-  missing_file missing_obj directory directory_obj fifo device empty_scene syntax_error binary_scene
-  obj_wrong_index obj_huge_index obj_binary mesh_missing
+  missing_file missing_obj directory directory_obj fifo device empty_scene syntax_error truncated_scene binary_scene
+  obj_wrong_index obj_huge_index obj_binary obj_truncated_face mesh_missing
   texture_truncated texture_random_bytes texture_huge_declared texture_directory texture_missing
   size_huge size_zero size_negative size_garbage size_overflow scene_huge_output
   output_missing_dir output_under_file output_is_directory output_kept_on_failure bench_missing

@@ -66,6 +66,13 @@ case "$probe" in
   syntax_error)
     printf '{\n  "output": { "width": 32 },\n  "objects": [ , ]\n}\n' >bad.json
     expect_failure "bad.json:3:" out.png render bad.json -o out.png ;;
+  truncated_scene)
+    # A scene file cut off mid-object: the message names the file and the line where it ends.
+    printf '{\n  "output": { "width": 32,\n    "height": 32\n' >cut.json
+    expect_failure "cut.json:" out.png render cut.json -o out.png ;;
+  obj_truncated_face)
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2' >cut.obj
+    expect_failure "cut.obj" out.png render cut.obj -o out.png ;;
   binary_scene)
     cp "$data/random_bytes.png" garbage.json
     expect_failure "garbage.json" out.png render garbage.json -o out.png ;;
