@@ -56,7 +56,12 @@ if(GLINT_GL_SOURCES)
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(glint_gl PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(glint_gl PRIVATE GL_GLEXT_PROTOTYPES)
-  target_link_libraries(glint_gl PRIVATE glint glint_warnings -Wl,--no-undefined)
+  target_link_libraries(glint_gl PRIVATE glint glint_warnings)
+  # clang links sanitizer runtimes into executables only: a sanitized drop-in resolves them from
+  # the program that loads it, so it cannot be linked with --no-undefined.
+  if(NOT (GLINT_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang"))
+    target_link_options(glint_gl PRIVATE -Wl,--no-undefined)
+  endif()
 endif()
 
 # GLSL shaders for the programmable pipeline: glslang front end, SPIRV-Tools optimizer, and
