@@ -232,7 +232,8 @@ float PrimitiveSetup::line(const float* a, const float* b, const float* provokin
   prim->primitiveId = primitiveId;
   prim->draw = draw_;
 
-  float width = std::clamp(rs.lineWidth, 1.0f, kMaxLineWidth);
+  // std::clamp passes NaN through; a NaN width is the narrowest line (int(NaN) bounds are UB).
+  float width = std::isnan(rs.lineWidth) ? 1.0f : std::clamp(rs.lineWidth, 1.0f, kMaxLineWidth);
   if (!prim->smooth) width = std::max(1.0f, std::round(width));
   prim->halfWidth = width * 0.5f;
   prim->xMajor = std::fabs(dx) >= std::fabs(dy);
