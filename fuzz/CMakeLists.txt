@@ -49,6 +49,9 @@ if(GLINT_FUZZ)
   # The drop-in's robustness probes (tests/robustness/gl_*.cpp) linked to the same instrumented
   # library, so `make test` runs them under ASan + UBSan at no extra build of glint (ctest
   # sanitize.asan.*, registered by tests/robustness/CMakeLists.txt).
+  # Their own umbrella target (built by the fixture sanitize.asan.build), so a problem with them
+  # never stops the fuzzers.
+  add_custom_target(glint_sanitize_probes)
   if(TARGET glint_gl)
     find_path(probeOsmesaInclude GL/osmesa.h)
     foreach(p threads limits no_context)
@@ -58,7 +61,7 @@ if(GLINT_FUZZ)
       if(NOT p STREQUAL "no_context")
         target_link_libraries(probe_gl_${p} PRIVATE glint_gl_fuzz)
       endif()
-      add_dependencies(glint_fuzzers probe_gl_${p})
+      add_dependencies(glint_sanitize_probes probe_gl_${p})
     endforeach()
   endif()
   return()
@@ -98,15 +101,18 @@ foreach(t ${fuzzTargets})
   set_tests_properties(fuzz.${t} PROPERTIES FIXTURES_REQUIRED glint_fuzzers LABELS fuzz TIMEOUT ${fuzzTimeout})
 endforeach()
 
-# The drop-in's robustness probes under ASan + UBSan, built by the same fixture (label sanitize).
+# The drop-in's robustness probes under ASan + UBSan, built in the fuzz build (label sanitize).
 if(TARGET glint_gl)
   set(probeEnv "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1" "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
     "GLINT_THREADS=4")
   add_test(NAME sanitize.asan.gl_threads COMMAND ${fuzzBuild}/bin/probe_gl_threads 4 24)
   add_test(NAME sanitize.asan.gl_limits COMMAND ${fuzzBuild}/bin/probe_gl_limits)
   add_test(NAME sanitize.asan.gl_no_context COMMAND ${fuzzBuild}/bin/probe_gl_no_context ${fuzzBuild}/lib/libglint_gl_fuzz.so)
+  add_test(NAME sanitize.asan.build COMMAND ${CMAKE_COMMAND} --build ${fuzzBuild} --target glint_sanitize_probes -j 2)
+  set_tests_properties(sanitize.asan.build PROPERTIES FIXTURES_REQUIRED glint_fuzzers FIXTURES_SETUP glint_asan_probes
+    LABELS sanitize TIMEOUT 600)
   foreach(t gl_threads gl_limits gl_no_context)
-    set_tests_properties(sanitize.asan.${t} PROPERTIES FIXTURES_REQUIRED glint_fuzzers LABELS sanitize
+    set_tests_properties(sanitize.asan.${t} PROPERTIES FIXTURES_REQUIRED "glint_fuzzers;glint_asan_probes" LABELS sanitize
       ENVIRONMENT "${probeEnv}" TIMEOUT 600)
   endforeach()
 endif()
