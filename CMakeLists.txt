@@ -55,6 +55,11 @@ endif()
 if(GLINT_SANITIZE)
   add_compile_options(-fsanitize=${GLINT_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${GLINT_SANITIZE})
+  # UBSan's vptr check needs the typeinfo of every polymorphic class it sees; Debian's glslang is
+  # built without RTTI, so glint_glsl would not link.
+  if(GLINT_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize=vptr)
+  endif()
 endif()
 
 add_subdirectory(src)
