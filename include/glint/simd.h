@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if !defined(GLINT_SIMD_SCALAR) && defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace glint::simd {
 
@@ -477,12 +480,11 @@ inline void storeBlockRows(void* row0, void* row1, Int v) {
 // faster than eight scalar loads for texture sampling (bench/stages/texture_bench.cpp).
 inline Int gather(const int32_t* lo, const int32_t* hi, Int index) {
 #if !defined(GLINT_SIMD_SCALAR) && defined(__AVX2__)
+  // The <immintrin.h> intrinsics, not the compiler builtins: GCC and clang spell those differently.
+  if (lo == hi) return Int(IntLanes(_mm256_i32gather_epi32(lo, __m256i(index.v), 4)));
   typedef int32_t Half __attribute__((vector_size(16)));
-  const Half all = {-1, -1, -1, -1};
-  if (lo == hi)
-    return Int(IntLanes(__builtin_ia32_gathersiv8si(IntLanes{}, lo, index.v, IntLanes{-1, -1, -1, -1, -1, -1, -1, -1}, 4)));
-  const Half a = __builtin_ia32_gathersiv4si(Half{}, lo, __builtin_shufflevector(index.v, index.v, 0, 1, 2, 3), all, 4);
-  const Half b = __builtin_ia32_gathersiv4si(Half{}, hi, __builtin_shufflevector(index.v, index.v, 4, 5, 6, 7), all, 4);
+  const Half a = Half(_mm_i32gather_epi32(lo, __m128i(__builtin_shufflevector(index.v, index.v, 0, 1, 2, 3)), 4));
+  const Half b = Half(_mm_i32gather_epi32(hi, __m128i(__builtin_shufflevector(index.v, index.v, 4, 5, 6, 7)), 4));
   return Int(IntLanes(__builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7)));
 #else
   Int r;

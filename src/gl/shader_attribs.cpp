@@ -119,6 +119,7 @@ GLINT_GL_API void GLAPIENTRY glVertexAttrib4Nub(GLuint index, GLubyte x, GLubyte
 // Vector forms: n components of T, normalized (the 4N* forms, Table 2.9) or converted.
 #define GLINT_ATTRIB_V(suffix, T, n, normalize)                                 \
   GLINT_GL_API void GLAPIENTRY glVertexAttrib##suffix(GLuint index, const T* v) { \
+    if (!currentContext()) return; /* no context: v is never read */            \
     const Vec4 value = fromArray(v, n, normalize);                              \
     listable([=](GlContext& c) { vertexAttrib(c, index, value); });             \
   }
