@@ -228,6 +228,11 @@ void texSubImage(GlContext& c, int dims, GLenum target, GLint level, GLint xoff,
   else t->texture.touch();
 }
 
+// A copy rectangle no texture image can take (wider or taller than the largest level plus two
+// border texels) is GL_INVALID_VALUE whatever else is wrong, and is refused before the framebuffer
+// is read into memory (w x h float RGBA could otherwise be gigabytes).
+bool copySizeTooLarge(GLsizei w, GLsizei h) { return w > kMaxTextureSize + 2 || h > kMaxTextureSize + 2; }
+
 // Reads a rectangle of the read framebuffer as float RGBA (or depth in x).
 bool readFramebufferRect(GlContext& c, int x, int y, int w, int h, bool depth, std::vector<glint::Vec4>& out) {
   glint::Framebuffer* fb = readFramebuffer(c);
@@ -461,7 +466,7 @@ GLINT_GL_API void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum
       return setError(c, GL_INVALID_ENUM);
     bool depth = baseInternalFormat(internalFormat) == GL_DEPTH_COMPONENT;
     std::vector<glint::Vec4> px;
-    if (width < 0 || height < 0) return setError(c, GL_INVALID_VALUE);
+    if (width < 0 || height < 0 || copySizeTooLarge(width, height)) return setError(c, GL_INVALID_VALUE);
     if (!readFramebufferRect(c, x, y, width, height, depth, px)) return setError(c, GL_INVALID_OPERATION);
     PixelStoreModes saved = c.pixels.unpack;
     c.pixels.unpack = PixelStoreModes{};
@@ -482,7 +487,7 @@ GLINT_GL_API void GLAPIENTRY glCopyTexImage1D(GLenum target, GLint level, GLenum
     if (!beginStateChange(c)) return;
     if (target != GL_TEXTURE_1D) return setError(c, GL_INVALID_ENUM);
     std::vector<glint::Vec4> px;
-    if (width < 0) return setError(c, GL_INVALID_VALUE);
+    if (width < 0 || copySizeTooLarge(width, 1)) return setError(c, GL_INVALID_VALUE);
     if (!readFramebufferRect(c, x, y, width, 1, false, px)) return setError(c, GL_INVALID_OPERATION);
     PixelStoreModes saved = c.pixels.unpack;
     c.pixels.unpack = PixelStoreModes{};
@@ -500,7 +505,7 @@ void copySub(GlContext& c, int dims, GLenum target, GLint level, GLint xo, GLint
   if (level < 0 || level >= kMaxTextureLevels) return setError(c, GL_INVALID_VALUE);
   bool depth = baseInternalFormat(t->levels[face][level].internalFormat) == GL_DEPTH_COMPONENT;
   std::vector<glint::Vec4> px;
-  if (w < 0 || h < 0) return setError(c, GL_INVALID_VALUE);
+  if (w < 0 || h < 0 || copySizeTooLarge(w, h)) return setError(c, GL_INVALID_VALUE);
   if (!readFramebufferRect(c, x, y, w, h, depth, px)) return setError(c, GL_INVALID_OPERATION);
   PixelStoreModes saved = c.pixels.unpack;
   c.pixels.unpack = PixelStoreModes{};
