@@ -270,21 +270,8 @@ inline Float clamp(Float x, Float lo, Float hi) {
 inline Float abs(Float x) { return select(lessThan(x, Float(0.0f)), -x, x); }
 inline Float fma(Float a, Float b, Float c) { return a * b + c; }
 
-// Conversions. toInt truncates toward zero (C semantics); out-of-range lanes are clamped first so
-// no lane ever hits undefined behaviour.
-inline Int toInt(Float x) {
-  x = select(isNan(x), Float(0.0f), x);
-  x = clamp(x, Float(-2147483520.0f), Float(2147483520.0f));
-#if defined(GLINT_SIMD_SCALAR)
-  Int r;
-  GLINT_LANEWISE(r.v.a[i] = int32_t(x.v.a[i]));
-  return r;
-#else
-  return Int(__builtin_convertvector(x.v, IntLanes));
-#endif
-}
-// toInt for values the caller knows are finite and within int32 range (e.g. clamped colours):
-// one conversion instruction.
+// Conversions. toIntInRange is for values the caller knows are finite and within int32 range
+// (e.g. clamped colours): one conversion instruction, truncating toward zero.
 inline Int toIntInRange(Float x) {
 #if defined(GLINT_SIMD_SCALAR)
   Int r;
@@ -293,6 +280,12 @@ inline Int toIntInRange(Float x) {
 #else
   return Int(__builtin_convertvector(x.v, IntLanes));
 #endif
+}
+// toInt truncates toward zero (C semantics) for any input: NaN becomes 0 and out-of-range lanes
+// are clamped first, so no lane ever hits undefined behaviour.
+inline Int toInt(Float x) {
+  x = select(isNan(x), Float(0.0f), x);
+  return toIntInRange(clamp(x, Float(-2147483520.0f), Float(2147483520.0f)));
 }
 inline Float toFloat(Int x) {
 #if defined(GLINT_SIMD_SCALAR)
