@@ -75,7 +75,7 @@ int runDemoCommands() {
     }
     if (!a.size.empty() && !parseSize(a.size, &a.options.width, &a.options.height))
       return fail("--size: expected WxH with 1 <= W, H <= " + std::to_string(scene::kMaxOutputSide) + ", got '" + a.size + "'");
-    if (std::string e = checkDemoInspectOptions(a.inspect); !e.empty()) return fail(e);
+    if (std::string e = checkInspectOptions(a.inspect); !e.empty()) return fail(e);
     Device device;
     auto result = runDemoInspected(a.name, a.options, device, a.inspect);
     if (!result) return fail(result.error().toString());

@@ -37,13 +37,6 @@ io::Image8 renderInspected(render::SceneRenderer& renderer, Device& device, Fram
   return inspect::renderSceneView(renderer, device, target, camera, *inspect::parseView(options.view));
 }
 
-std::string checkDemoInspectOptions(const InspectOptions& options) {
-  if (std::string e = checkInspectOptions(options); !e.empty()) return e;
-  if (!options.view.empty() && inspect::viewShading(*inspect::parseView(options.view)) != render::DebugShading::None)
-    return "--view " + options.view +
-           ": demos draw with their own shaders, which do not write this view (use it with `glint render`)";
-  return "";
-}
 
 io::Result<techniques::DemoResult> runDemoInspected(const std::string& name, techniques::DemoOptions options, Device& device,
                                                     const InspectOptions& inspect) {
@@ -51,7 +44,10 @@ io::Result<techniques::DemoResult> runDemoInspected(const std::string& name, tec
   device.resetStatistics();
   std::optional<inspect::ViewCapture> capture;
   const std::optional<inspect::View> view = inspect.view.empty() ? std::nullopt : inspect::parseView(inspect.view);
-  if (view) options.onImageTarget = [&](Framebuffer& target) { capture.emplace(*view, device, target); };
+  if (view) {
+    options.debugShading = inspect::viewShading(*view);
+    options.onImageTarget = [&](Framebuffer& target) { capture.emplace(*view, device, target); };
+  }
   auto result = techniques::runDemo(name, options, device);
   if (!result || !view) return result;
   if (!capture || !result->framebuffer) return io::makeError("demo", "--view: demo '" + name + "' has no image framebuffer");

@@ -27,11 +27,9 @@ std::string checkInspectOptions(const InspectOptions& options);
 // buffer) with detailed statistics when --stats.
 io::Image8 renderInspected(render::SceneRenderer& renderer, Device& device, Framebuffer& target,
                            const render::CameraView& camera, const InspectOptions& options);
-// The same for demos: the views that need the scene renderer's debug shading (normals, uv, mip)
-// are refused, the demos draw with their own shaders.
-std::string checkDemoInspectOptions(const InspectOptions& options);
 // Runs a demo as the options ask: with a view, the result's image is the view of the demo's
-// image framebuffer (techniques::DemoOptions::onImageTarget); detailed statistics when --stats.
+// image framebuffer (techniques::DemoOptions::onImageTarget), drawn with the view's debug shading
+// (DemoOptions::debugShading); detailed statistics when --stats.
 io::Result<techniques::DemoResult> runDemoInspected(const std::string& name, techniques::DemoOptions options, Device& device,
                                                     const InspectOptions& inspect);
 // Prints the device's statistics per frame when --stats.

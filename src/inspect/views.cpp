@@ -425,9 +425,10 @@ io::Image8 ViewCapture::finish(const DepthMapping& depth, bool legend) {
 io::Image8 renderSceneView(render::SceneRenderer& renderer, Device& device, Framebuffer& target,
                            const render::CameraView& camera, View view, bool legend) {
   ViewCapture capture(view, device, target);
-  render::RenderOptions options;
-  options.debugShading = viewShading(view);
-  renderer.render(device, target, camera, options);
+  const render::DebugShading before = renderer.debugShading();
+  renderer.setDebugShading(viewShading(view));
+  renderer.render(device, target, camera);
+  renderer.setDebugShading(before);
   return capture.finish(depthMappingOf(renderer.scene().camera), legend);
 }
 

@@ -10,7 +10,7 @@
 //   early-z    fragments the early depth/stencil test spared the shader, vs shaded ones
 // The counting views run on a ViewRecorder, an observer attached to the Device for the frame;
 // depth and stencil read the framebuffer; normals, uv and mip need the scene's shaders to write
-// them (render::RenderOptions::debugShading). Used by the CLI (render --view, demos), the live
+// them (render::SceneRenderer::setDebugShading, techniques::DemoOptions::debugShading). Used by the CLI (render --view, demos), the live
 // viewer and, later, the GL drop-in.
 #pragma once
 

@@ -115,7 +115,7 @@ struct PhongFragmentShader final : FragmentShader {
   }
 };
 
-// Fragment shader of the debug views (RenderOptions::debugShading).
+// Fragment shader of the debug views (SceneRenderer::setDebugShading).
 struct DebugFragmentShader final : FragmentShader {
   DebugShading shading = DebugShading::Normals;
   const Texture* texture = nullptr;
@@ -123,29 +123,69 @@ struct DebugFragmentShader final : FragmentShader {
 
   void run(const FragmentInput& in, FragmentOutput& out) const override {
     const Varyings& v = varyingsOf<Varyings>(in);
-    if (shading == DebugShading::Normals) {
-      Vec3v n = normalize(v.worldNormal);
-      out.color[0] = Vec4v(n.x * 0.5f + 0.5f, n.y * 0.5f + 0.5f, n.z * 0.5f + 0.5f, Float(1.0f));
-    } else if (shading == DebugShading::Uv) {
-      out.color[0] = Vec4v(simd::fract(v.uv.x), simd::fract(v.uv.y), Float(0.0f), Float(1.0f));
-    } else if (!texture) {
-      out.color[0] = Vec4v(Float(0.0f), Float(0.0f), Float(0.0f), Float(1.0f));
-    } else {
-      // rho = max of the lengths of the texel-space derivatives in x and y (eq. 3.18 bound).
-      const float w = float(texture->width()), h = float(texture->height());
-      const Float ux = simd::dFdx(v.uv.x) * w, vx = simd::dFdx(v.uv.y) * h;
-      const Float uy = simd::dFdy(v.uv.x) * w, vy = simd::dFdy(v.uv.y) * h;
-      const Float rho2 = simd::max(ux * ux + vx * vx, uy * uy + vy * vy);
-      Float lambda = simd::log2(simd::max(rho2, Float(1e-20f))) * 0.5f;
-      const bool mipmapped = sampler.minFilter != Filter::Nearest && sampler.minFilter != Filter::Linear;
-      const float top = mipmapped ? float(texture->topLevel(sampler)) : 0.0f;
-      lambda = simd::clamp(lambda, Float(0.0f), Float(top));
-      out.color[0] = Vec4v(lambda * (1.0f / 16.0f), Float(1.0f), Float(0.0f), Float(1.0f));
-    }
+    DebugSurface surface;
+    surface.normal = v.worldNormal;
+    surface.hasUv = true;
+    surface.uv = v.uv;
+    surface.texture = texture;
+    surface.sampler = sampler;
+    surface.coords = Vec3v(v.uv.x, v.uv.y, Float(0.0f));
+    out.color[0] = debugColor(shading, surface);
   }
 };
 
+// lambda of GL 1.5 section 3.8.8 for coordinates u, v in texels of level 0: log2 of rho, the
+// larger length of the x and y derivatives (the bound of equation 3.18), plus the sampler's bias,
+// clamped to the levels the sampler reads.
+Float levelOfDetail(const Texture& texture, const SamplerState& sampler, const Float& u, const Float& v) {
+  const Float ux = simd::dFdx(u), vx = simd::dFdx(v);
+  const Float uy = simd::dFdy(u), vy = simd::dFdy(v);
+  const Float rho2 = simd::max(ux * ux + vx * vx, uy * uy + vy * vy);
+  Float lambda = simd::log2(simd::max(rho2, Float(1e-20f))) * 0.5f + Float(sampler.lodBias);
+  lambda = simd::clamp(lambda, Float(sampler.minLod), Float(sampler.maxLod));
+  const bool mipmapped = sampler.minFilter != Filter::Nearest && sampler.minFilter != Filter::Linear;
+  const float top = mipmapped ? float(texture.topLevel(sampler)) : 0.0f;
+  return simd::clamp(lambda, Float(0.0f), Float(top));
+}
+
 }  // namespace
+
+Vec4v debugColor(DebugShading shading, const DebugSurface& surface) {
+  const Float zero(0.0f), one(1.0f);
+  switch (shading) {
+    case DebugShading::None:
+    case DebugShading::Normals: {
+      const Float len2 = dot(surface.normal, surface.normal);
+      const Vec3v n = surface.normal * simd::select(simd::greaterThan(len2, zero), simd::rsqrt(len2), zero);
+      return Vec4v(n.x * 0.5f + 0.5f, n.y * 0.5f + 0.5f, n.z * 0.5f + 0.5f, one);
+    }
+    case DebugShading::Uv:
+      if (!surface.hasUv) return Vec4v(zero, zero, zero, one);
+      return Vec4v(simd::fract(surface.uv.x), simd::fract(surface.uv.y), zero, one);
+    case DebugShading::MipLevel: {
+      if (!surface.texture) return Vec4v(zero, zero, zero, one);
+      const Texture& texture = *surface.texture;
+      const Vec3v& c = surface.coords;
+      Float lambda;
+      if (texture.type() == TextureType::kCube) {
+        // Section 3.8.6: the face coordinates s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2 of the
+        // major axis, per lane (a quad straddling a face edge takes each lane's own face).
+        const Float ax = simd::abs(c.x), ay = simd::abs(c.y), az = simd::abs(c.z);
+        const simd::Mask xMajor = simd::greaterEqual(ax, ay) & simd::greaterEqual(ax, az);
+        const simd::Mask yMajor = ~xMajor & simd::greaterEqual(ay, az);
+        const Float ma = simd::select(xMajor, ax, simd::select(yMajor, ay, az));
+        const Float sc = simd::select(xMajor, c.z, c.x), tc = simd::select(yMajor, c.z, c.y);
+        const Float texels = Float(0.5f * float(texture.width())) / simd::max(ma, Float(1e-20f));
+        lambda = levelOfDetail(texture, surface.sampler, sc * texels, tc * texels);
+      } else {
+        lambda = levelOfDetail(texture, surface.sampler, c.x * float(texture.width()), c.y * float(texture.height()));
+      }
+      return Vec4v(lambda * (1.0f / 16.0f), one, zero, one);
+    }
+  }
+  return Vec4v(zero, zero, zero, one);
+}
+
 
 struct SceneRenderer::GpuTexture {
   Texture texture;
@@ -356,9 +396,9 @@ void SceneRenderer::render(Device& device, Framebuffer& target, const CameraView
       Program& program = programs.emplace_back();
       program.vertex = &vs;
       program.fragment = &fs;
-      if (options.debugShading != DebugShading::None) {
+      if (debugShading_ != DebugShading::None) {
         DebugFragmentShader& debug = debugShaders.emplace_back();
-        debug.shading = options.debugShading;
+        debug.shading = debugShading_;
         debug.texture = fs.texture;
         debug.sampler = fs.sampler;
         program.fragment = &debug;

@@ -34,6 +34,23 @@ CameraView cameraFromScene(const scene::Camera& camera, float aspect);
 //   clamped to the texture's levels. Alpha is 1 (every object drawn as opaque).
 enum class DebugShading : uint8_t { None, Normals, Uv, MipLevel };
 
+// What a shader knows about the surface it shades, for the debug views. Every shader that honours
+// DebugShading (the scene renderer's, the techniques' and the demos') fills one and writes
+// debugColor() instead of its lit colour.
+struct DebugSurface {
+  Vec3v normal{simd::Float(0.0f)};  // world space, any length; zero where the shader has none
+  bool hasUv = false;
+  Vec2v uv{simd::Float(0.0f)};  // texture coordinates (hasUv)
+  // The texture whose level of detail the mip view shows, sampled at `coords`: (s, t, 0) for 2D
+  // textures, the direction for cube maps. Null: untextured.
+  const Texture* texture = nullptr;
+  SamplerState sampler;
+  Vec3v coords{simd::Float(0.0f)};
+};
+// The colour `shading` writes for the surface (see DebugShading; untextured surfaces read (0, 0)
+// in the uv view and grey in the mip view).
+Vec4v debugColor(DebugShading shading, const DebugSurface& surface);
+
 struct RenderOptions {
   // Applied to every object after its own transform (e.g. a mirror's reflection).
   Mat4 worldTransform = Mat4::identity();
@@ -51,7 +68,6 @@ struct RenderOptions {
   bool clearStencil = true;
   // Scale on every light's intensity and on the ambient light (e.g. dimmer reflections).
   float lightScale = 1.0f;
-  DebugShading debugShading = DebugShading::None;
 };
 
 class SceneRenderer {
@@ -66,6 +82,12 @@ class SceneRenderer {
   // Draws the scene into `target` and flushes the device.
   void render(Device& device, Framebuffer& target, const CameraView& camera, const RenderOptions& options = {});
 
+  // Debug shading for every later render() (None: lit colour). The techniques drawing around this
+  // renderer (mirror surfaces, environment-mapped objects) read it so that their own shaders
+  // write the same view.
+  void setDebugShading(DebugShading shading) { debugShading_ = shading; }
+  DebugShading debugShading() const { return debugShading_; }
+
   // World-space bounds of object i's geometry (after its transform).
   std::array<Vec3, 2> objectBounds(int object) const;
 
@@ -79,6 +101,7 @@ class SceneRenderer {
   std::vector<std::unique_ptr<GpuMesh>> meshes_;        // one per object
   std::vector<std::unique_ptr<GpuTexture>> textures_;  // owned, shared by materials
   std::vector<const GpuTexture*> sceneTextures_;       // per scene material (null: untextured)
+  DebugShading debugShading_ = DebugShading::None;
 };
 
 // A mesh as vertex input: attribute 0 = position (xyz), 1 = normal (xyz), 2 = texcoord (uv; reads

@@ -99,10 +99,12 @@ render::CameraView sceneCamera(const scene::SceneDescription& s, int width, int 
   return render::cameraFromScene(s.camera, float(width) / float(height));
 }
 
-std::unique_ptr<render::SceneRenderer> makeRenderer(const scene::SceneDescription& s) {
+std::unique_ptr<render::SceneRenderer> makeRenderer(const scene::SceneDescription& s, const DemoOptions& o) {
   auto r = render::SceneRenderer::create(s);
   // Built-in scenes use only shapes and in-memory textures: creation cannot fail.
-  return r ? std::move(*r) : nullptr;
+  if (!r) return nullptr;
+  (*r)->setDebugShading(o.debugShading);
+  return std::move(*r);
 }
 
 std::string format(const char* fmt, auto... args) {
@@ -258,7 +260,7 @@ DemoResult finish(std::unique_ptr<Framebuffer> fb, std::string report) {
 
 DemoResult demoMirror(const DemoOptions& o, Device& device) {
   MirrorScene ms = mirrorDemoScene();
-  auto renderer = makeRenderer(ms.scene);
+  auto renderer = makeRenderer(ms.scene, o);
   auto fb = imageTarget(o, o.width, o.height);
   const render::CameraView camera = sceneCamera(ms.scene, o.width, o.height);
   device.resetStatistics();
@@ -274,7 +276,7 @@ DemoResult demoMirror(const DemoOptions& o, Device& device) {
 
 DemoResult demoRecursiveMirrors(const DemoOptions& o, Device& device) {
   MirrorScene ms = facingMirrorsScene(false);
-  auto renderer = makeRenderer(ms.scene);
+  auto renderer = makeRenderer(ms.scene, o);
   auto fb = imageTarget(o, o.width, o.height);
   const render::CameraView camera = sceneCamera(ms.scene, o.width, o.height);
   MirrorOptions mo;
@@ -289,7 +291,7 @@ DemoResult demoRecursiveMirrors(const DemoOptions& o, Device& device) {
 
 DemoResult demoMirrorTexture(const DemoOptions& o, Device& device) {
   MirrorScene ms = mirrorDemoScene();
-  auto renderer = makeRenderer(ms.scene);
+  auto renderer = makeRenderer(ms.scene, o);
   const int pw = std::max(8, o.width / 2), ph = std::max(8, o.height / 2);
   const render::CameraView camera = sceneCamera(ms.scene, pw, ph);
   auto stencilFb = newTarget(pw, ph);
@@ -403,23 +405,23 @@ io::Result<DemoResult> demoEnvmap(const DemoOptions& o, Device& device) {
   auto fb = imageTarget(o, w, h);
   const render::CameraView camera = lookCamera(Vec3(0.0f, 0.9f, 7.2f), Vec3(0.0f, 0.1f, 0.0f), 38.0f, w, h);
   clearTarget(device, *fb);
-  drawSkybox(device, *fb, camera, *cube);
+  drawSkybox(device, *fb, camera, *cube, o.debugShading);
   const io::Mesh sphere = scene::makeSphere(1.0f, 96, 48);
   const io::Mesh torus = scene::makeTorus(0.85f, 0.32f, 96, 48);
   SurfaceMaterial chrome;
   chrome.tint = Vec3(0.95f, 0.95f, 0.97f);
-  drawEnvironmentMapped(device, *fb, camera, sphere, placed(Vec3(-2.5f, 0.0f, 0.0f)), *cube, chrome);
+  drawEnvironmentMapped(device, *fb, camera, sphere, placed(Vec3(-2.5f, 0.0f, 0.0f)), *cube, chrome, o.debugShading);
   SurfaceMaterial gold = chrome;
   gold.tint = Vec3(1.0f, 0.78f, 0.42f);
   drawEnvironmentMapped(device, *fb, camera, torus, placed(Vec3(0.0f, 0.0f, 0.0f), 70.0f, Vec3(1.0f, 0.25f, 0.0f)), *cube,
-                        gold);
+                        gold, o.debugShading);
   // GL 1.x: a sphere map made from the cube map for this camera, texture coordinates per vertex.
   const Mat4 worldFromEye = inverse(camera.viewFromWorld);
   Texture sphereMap = makeSphereMap(*cube, 256, worldFromEye);
   SurfaceMaterial sphereMapped = chrome;
   sphereMapped.model = SurfaceModel::SphereMap;
   sphereMapped.sphereMap = &sphereMap;
-  drawEnvironmentMapped(device, *fb, camera, sphere, placed(Vec3(2.5f, 0.0f, 0.0f)), *cube, sphereMapped);
+  drawEnvironmentMapped(device, *fb, camera, sphere, placed(Vec3(2.5f, 0.0f, 0.0f)), *cube, sphereMapped, o.debugShading);
 
   // The sphere map itself, inset at the top right.
   const int inset = std::max(16, h / 4);
@@ -498,7 +500,7 @@ DemoResult demoDynamicEnvmap(const DemoOptions& o, Device& device) {
   const int w = o.width, h = o.height;
   const Texture sky = makeSkyCubeMap(skySize(o.height / 3));
   scene::SceneDescription s = orbitScene(o.frame);
-  auto renderer = makeRenderer(s);
+  auto renderer = makeRenderer(s, o);
   const Vec3 centre(0.0f, 1.1f, 0.0f);
   DynamicCubeMap dynamic(skySize(o.height / 3));
   device.resetStatistics();
@@ -510,14 +512,14 @@ DemoResult demoDynamicEnvmap(const DemoOptions& o, Device& device) {
   auto fb = imageTarget(o, w, h);
   const render::CameraView camera = lookCamera(Vec3(0.0f, 2.9f, 7.8f), Vec3(0.0f, 0.9f, 0.0f), 40.0f, w, h);
   clearTarget(device, *fb);
-  drawSkybox(device, *fb, camera, sky);
+  drawSkybox(device, *fb, camera, sky, o.debugShading);
   render::RenderOptions ro;
   ro.clearColor = false;
   renderer->render(device, *fb, camera, ro);
   SurfaceMaterial chrome;
   chrome.tint = Vec3(0.92f, 0.93f, 0.95f);
   const io::Mesh sphere = scene::makeSphere(1.1f, 96, 48);
-  drawEnvironmentMapped(device, *fb, camera, sphere, placed(centre), dynamic.texture(), chrome);
+  drawEnvironmentMapped(device, *fb, camera, sphere, placed(centre), dynamic.texture(), chrome, o.debugShading);
   auto t2 = std::chrono::steady_clock::now();
 
   // The six faces along the bottom, in GL order.
@@ -557,7 +559,7 @@ DemoResult demoRefraction(const DemoOptions& o, Device& device) {
   auto fb = imageTarget(o, w, h);
   const render::CameraView camera = lookCamera(Vec3(0.0f, 0.5f, 9.0f), Vec3(0.0f, 0.15f, 0.0f), 36.0f, w, h);
   clearTarget(device, *fb);
-  drawSkybox(device, *fb, camera, sky);
+  drawSkybox(device, *fb, camera, sky, o.debugShading);
   const float r = 0.95f;
   const io::Mesh sphere = scene::makeSphere(r, 96, 48);
   struct Case {
@@ -584,7 +586,7 @@ DemoResult demoRefraction(const DemoOptions& o, Device& device) {
     glass.sphere = Vec4(at, r);
     glass.refractTint = Vec3(0.97f, 0.99f, 1.0f);
     glass.totalInternalReflectionMark = Vec4(1.0f, 0.2f, 0.7f, 0.35f);
-    drawEnvironmentMapped(device, *fb, camera, sphere, placed(at), sky, glass);
+    drawEnvironmentMapped(device, *fb, camera, sphere, placed(at), sky, glass, o.debugShading);
     const float ks = std::max(1.0f, k - 1.0f);
     Vec2 p = labelAt(camera, at + Vec3(0.0f, -1.25f, 0.0f), w, h, cases[i].label, ks);
     c.label(p.x, p.y, cases[i].label, ks);
@@ -610,12 +612,12 @@ DemoResult demoFresnel(const DemoOptions& o, Device& device) {
   for (int i = 0; i < 2; ++i) {
     auto fb = newTarget(pw, h);
     clearTarget(device, *fb);
-    drawSkybox(device, *fb, camera, sky);
+    drawSkybox(device, *fb, camera, sky, o.debugShading);
     SurfaceMaterial glass;
     glass.model = i == 0 ? SurfaceModel::FresnelExact : SurfaceModel::FresnelSchlick;
     glass.insideIndex = Vec3(o.eta);
     glass.sphere = Vec4(0.0f, 0.0f, 0.0f, r);
-    drawEnvironmentMapped(device, *fb, camera, sphere, Mat4::identity(), sky, glass);
+    drawEnvironmentMapped(device, *fb, camera, sphere, Mat4::identity(), sky, glass, o.debugShading);
     panels[i] = render::readColor(*fb);
   }
   const ImageDifference d = compareImages(panels[0], panels[1], 4);
@@ -710,8 +712,15 @@ struct ShadingFragmentShader final : FragmentShader {
   ShadingLight light;
   bool perVertex = false;
   int terms = kAllTerms;
+  render::DebugShading debug = render::DebugShading::None;
   void run(const FragmentInput& in, FragmentOutput& out) const override {
     const ShadingVaryings& v = varyingsOf<ShadingVaryings>(in);
+    if (debug != render::DebugShading::None) {
+      render::DebugSurface surface;
+      surface.normal = v.normal;
+      out.color[0] = render::debugColor(debug, surface);
+      return;
+    }
     const Vec3v c = perVertex ? v.color : blinnPhong(light, v.position, v.normal, terms);
     out.color[0] = Vec4v(simd::clamp(c.x, Float(0.0f), Float(1.0f)), simd::clamp(c.y, Float(0.0f), Float(1.0f)),
                          simd::clamp(c.z, Float(0.0f), Float(1.0f)), Float(1.0f));
@@ -739,7 +748,8 @@ io::Mesh facetted(const io::Mesh& m) {
 }
 
 void drawShaded(Device& device, Framebuffer& fb, const io::Mesh& mesh, const Mat4& worldFromObject,
-                const render::CameraView& camera, const ShadingLight& light, bool perVertex, bool flat, int terms) {
+                const render::CameraView& camera, const ShadingLight& light, bool perVertex, bool flat, int terms,
+                render::DebugShading debug) {
   ShadingVertexShader vs;
   vs.worldFromObject = worldFromObject;
   vs.normalFromObject = normalMatrix(worldFromObject);
@@ -750,6 +760,7 @@ void drawShaded(Device& device, Framebuffer& fb, const io::Mesh& mesh, const Mat
   fs.light = light;
   fs.perVertex = perVertex;
   fs.terms = terms;
+  fs.debug = debug;
   Program program;
   program.vertex = &vs;
   program.fragment = &fs;
@@ -810,7 +821,7 @@ DemoResult demoShading(const DemoOptions& o, Device& device) {
     clear.colorValue = Vec4(0.09f + 0.015f * float(i / 3), 0.1f, 0.13f, 1.0f);
     device.clear(*panel, clear);
     drawShaded(device, *panel, panels[i].flat ? flatTorus : torus, model, camera, light, panels[i].perVertex, panels[i].flat,
-               panels[i].terms);
+               panels[i].terms, o.debugShading);
     const int x = (i % 3) * pw, y = (i / 3) * ph;
     pasteColor(*panel, *fb, x, y);
     c.label(float(x) + 8 * ks, float(y) + 8 * ks, panels[i].label, ks);
@@ -829,7 +840,7 @@ DemoResult demoShading(const DemoOptions& o, Device& device) {
 
 struct TexVaryings {
   Vec2v uv;
-  simd::Float worldX;
+  Vec3v world;
 };
 
 struct TexVertexShader final : VertexShader {
@@ -838,7 +849,7 @@ struct TexVertexShader final : VertexShader {
     out.position = clipFromWorld * Vec4v(in.attributes[0].xyz(), Float(1.0f));
     TexVaryings& v = varyingsOf<TexVaryings>(out);
     v.uv = Vec2v(in.attributes[1].x, in.attributes[1].y);
-    v.worldX = in.attributes[0].x;
+    v.world = in.attributes[0].xyz();
   }
 };
 
@@ -851,24 +862,41 @@ struct StripFragmentShader final : FragmentShader {
   std::vector<Choice> choices;
   float x0 = 0.0f, width = 1.0f;
   bool separators = false;
+  render::DebugShading debug = render::DebugShading::None;
   void run(const FragmentInput& in, FragmentOutput& out) const override {
     const TexVaryings& v = varyingsOf<TexVaryings>(in);
-    const simd::Int strip = simd::toInt(simd::floor((v.worldX - x0) / width));
-    Vec3v c(Float(0.0f));
+    const simd::Int strip = simd::toInt(simd::floor((v.world.x - x0) / width));
+    const Vec3v coords(v.uv.x, v.uv.y, Float(0.0f));
+    Vec4v c(Float(0.0f));
     for (int i = 0; i < int(choices.size()); ++i) {
       const Mask lanes = simd::equal(strip, simd::Int(i)) | (i == 0 ? simd::lessThan(strip, simd::Int(0)) : Mask::none()) |
                          (i + 1 == int(choices.size()) ? simd::greaterThan(strip, simd::Int(i)) : Mask::none());
       if (simd::none(lanes & in.coverage)) continue;
-      const Vec3v s = sample(*choices[size_t(i)].texture, choices[size_t(i)].sampler, Vec3v(v.uv.x, v.uv.y, Float(0.0f))).xyz();
-      for (int ch = 0; ch < 3; ++ch) c[ch] = simd::select(lanes, s[ch], c[ch]);
+      const Choice& choice = choices[size_t(i)];
+      Vec4v s;
+      if (debug != render::DebugShading::None) {
+        // The quads are planar: their normal is that of the plane through the world positions.
+        render::DebugSurface surface;
+        surface.normal = cross(Vec3v(simd::dFdx(v.world.x), simd::dFdx(v.world.y), simd::dFdx(v.world.z)),
+                               Vec3v(simd::dFdy(v.world.x), simd::dFdy(v.world.y), simd::dFdy(v.world.z)));
+        surface.hasUv = true;
+        surface.uv = v.uv;
+        surface.texture = choice.texture;
+        surface.sampler = choice.sampler;
+        surface.coords = coords;
+        s = render::debugColor(debug, surface);
+      } else {
+        s = Vec4v(sample(*choice.texture, choice.sampler, coords).xyz(), Float(1.0f));
+      }
+      for (int ch = 0; ch < 4; ++ch) c[ch] = simd::select(lanes, s[ch], c[ch]);
     }
-    if (separators) {
+    if (separators && debug == render::DebugShading::None) {
       // A thin dark line on each strip boundary.
-      const Float f = simd::fract((v.worldX - x0) / width);
+      const Float f = simd::fract((v.world.x - x0) / width);
       const Mask edge = simd::lessThan(simd::min(f, Float(1.0f) - f), Float(0.012f));
       for (int ch = 0; ch < 3; ++ch) c[ch] = simd::select(edge, Float(0.05f), c[ch]);
     }
-    out.color[0] = Vec4v(c, Float(1.0f));
+    out.color[0] = Vec4v(c.xyz(), Float(1.0f));
   }
 };
 
@@ -973,6 +1001,7 @@ DemoResult demoTextures(const DemoOptions& o, Device& device) {
     const float side = std::min(float(bandH) - 26.0f * ks, float(w) / 4.0f - 20.0f);
     for (int i = 0; i < 4; ++i) {
       StripFragmentShader fs;
+      fs.debug = o.debugShading;
       SamplerState s;
       s.wrapS = s.wrapT = wraps[i];
       s.minFilter = Filter::Linear;
@@ -1001,6 +1030,7 @@ DemoResult demoTextures(const DemoOptions& o, Device& device) {
                               Filter::NearestMipmapLinear, Filter::LinearMipmapLinear};
     const char* names[] = {"NEAREST", "LINEAR", "N_MIP_N", "L_MIP_N", "N_MIP_L", "L_MIP_L", "MIP LEVEL"};
     StripFragmentShader fs;
+    fs.debug = o.debugShading;
     for (Filter f : filters) {
       SamplerState s;
       s.minFilter = f;

@@ -26,6 +26,9 @@ struct DemoOptions {
   int frame = 0;            // dynamic-envmap: animation frame (120 frames per loop)
   float eta = 1.5f;         // fresnel, fresnel-plot: index of the glass (light comes from n = 1)
   std::string cubeMapDir;   // envmap: px.png nx.png py.png ny.png pz.png nz.png instead of the sky
+  // Debug shading (the CLI's and viewer's normals, uv and mip views): every shader of the demo
+  // writes render::debugColor of its surface instead of its colour.
+  render::DebugShading debugShading = render::DebugShading::None;
   // Called with the framebuffer that becomes the image, before anything is drawn into it (the
   // CLI's --view attaches its debug-view recorder there). Demos made of panels paste the panels
   // into it, so for them it sees the pasting and the labels.

@@ -191,7 +191,9 @@ struct SkyVaryings {
 
 }  // namespace
 
-void drawSkybox(Device& device, Framebuffer& target, const render::CameraView& camera, const Texture& cube) {
+void drawSkybox(Device& device, Framebuffer& target, const render::CameraView& camera, const Texture& cube,
+                render::DebugShading debug) {
+  if (debug == render::DebugShading::Normals || debug == render::DebugShading::Uv) return;
   const Mat4 worldFromClip = inverse(camera.clipFromView * camera.viewFromWorld);
   const Vec3 eye = camera.eye;
   const SamplerState sampler = cubeMapSampler();
@@ -200,9 +202,17 @@ void drawSkybox(Device& device, Framebuffer& target, const render::CameraView& c
     out.position = Vec4v(p.x, p.y, Float(0.999999f), Float(1.0f));
     varyingsOf<SkyVaryings>(out).farPoint = worldFromClip * Vec4v(p.x, p.y, Float(1.0f), Float(1.0f));
   });
-  auto fs = makeFragmentShader([eye, &cube, sampler](const FragmentInput& in, FragmentOutput& out) {
+  auto fs = makeFragmentShader([eye, &cube, sampler, debug](const FragmentInput& in, FragmentOutput& out) {
     const Vec4v& h = varyingsOf<SkyVaryings>(in).farPoint;
     const Vec3v dir = h.xyz() / h.w - broadcast(eye);
+    if (debug != render::DebugShading::None) {
+      render::DebugSurface surface;
+      surface.texture = &cube;
+      surface.sampler = sampler;
+      surface.coords = dir;
+      out.color[0] = render::debugColor(debug, surface);
+      return;
+    }
     out.color[0] = Vec4v(sample(cube, sampler, dir).xyz(), Float(1.0f));
   });
   Program program;
@@ -264,6 +274,38 @@ struct SurfaceFragmentShader final : FragmentShader {
   Vec3 eye;
   const Texture* cube = nullptr;
   SamplerState sampler = cubeMapSampler();
+  render::DebugShading debug = render::DebugShading::None;
+
+  static SamplerState sphereMapSampler() {
+    SamplerState s;
+    s.minFilter = Filter::LinearMipmapLinear;
+    s.wrapS = s.wrapT = Wrap::ClampToEdge;
+    return s;
+  }
+
+  // The debug view of the surface: its normal, its sphere-map coordinates, its main lookup.
+  Vec4v debugShade(const SurfaceVaryings& v, const Vec3v& i, const Vec3v& n) const {
+    render::DebugSurface surface;
+    surface.normal = n;
+    surface.texture = cube;
+    surface.sampler = sampler;
+    switch (material.model) {
+      case SurfaceModel::Reflect: surface.coords = reflect(i, n); break;
+      case SurfaceModel::SphereMap:
+        surface.hasUv = true;
+        surface.uv = v.sphereMapCoords;
+        surface.texture = material.sphereMap;
+        surface.sampler = sphereMapSampler();
+        surface.coords = Vec3v(v.sphereMapCoords.x, v.sphereMapCoords.y, Float(0.0f));
+        break;
+      case SurfaceModel::Refract:
+      case SurfaceModel::FresnelExact:
+      case SurfaceModel::FresnelSchlick:
+        surface.coords = refract(i, n, Float(material.outsideIndex / material.insideIndex.y)).direction;
+        break;
+    }
+    return render::debugColor(debug, surface);
+  }
 
   Vec3v lookup(const Vec3v& dir) const { return sample(*cube, sampler, dir).xyz(); }
 
@@ -293,14 +335,16 @@ struct SurfaceFragmentShader final : FragmentShader {
     if (!in.frontFacing) n = -n;
     const Vec3v p = v.worldPosition;
     const Vec3v i = normalize(p - broadcast(eye));
+    if (debug != render::DebugShading::None) {
+      out.color[0] = debugShade(v, i, n);
+      return;
+    }
     Vec3v color;
     switch (material.model) {
       case SurfaceModel::Reflect: color = lookup(reflect(i, n)) * broadcast(material.tint); break;
       case SurfaceModel::SphereMap: {
-        SamplerState s2d;
-        s2d.minFilter = Filter::LinearMipmapLinear;
-        s2d.wrapS = s2d.wrapT = Wrap::ClampToEdge;
-        color = sample(*material.sphereMap, s2d, Vec3v(v.sphereMapCoords.x, v.sphereMapCoords.y, Float(0.0f))).xyz() *
+        color = sample(*material.sphereMap, sphereMapSampler(),
+                       Vec3v(v.sphereMapCoords.x, v.sphereMapCoords.y, Float(0.0f))).xyz() *
                 broadcast(material.tint);
         break;
       }
@@ -343,7 +387,7 @@ struct SurfaceFragmentShader final : FragmentShader {
 
 void drawEnvironmentMapped(Device& device, Framebuffer& target, const render::CameraView& camera,
                            const io::Mesh& mesh, const Mat4& worldFromObject, const Texture& cube,
-                           const SurfaceMaterial& material) {
+                           const SurfaceMaterial& material, render::DebugShading debug) {
   SurfaceVertexShader vs;
   vs.worldFromObject = worldFromObject;
   vs.normalFromObject = normalMatrix(worldFromObject);
@@ -355,6 +399,7 @@ void drawEnvironmentMapped(Device& device, Framebuffer& target, const render::Ca
   if (material.model == SurfaceModel::SphereMap && !material.sphereMap) fs.material.model = SurfaceModel::Reflect;
   fs.eye = camera.eye;
   fs.cube = &cube;
+  fs.debug = debug;
   Program program;
   program.vertex = &vs;
   program.fragment = &fs;

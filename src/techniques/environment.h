@@ -42,8 +42,11 @@ SamplerState cubeMapSampler();
 // x = 2s - 1, y = 2t - 1. Texels outside the unit disc repeat the rim. Mipmapped.
 Texture makeSphereMap(const Texture& cube, int size, const Mat4& worldFromEye);
 
-// Draws the cube map as the background (a full-screen triangle, no depth test or writes).
-void drawSkybox(Device& device, Framebuffer& target, const render::CameraView& camera, const Texture& cube);
+// Draws the cube map as the background (a full-screen triangle, no depth test or writes). With
+// debug shading the sky shows its level of detail in the mip view and is left out of the normals
+// and uv views (it has neither), so the clear colour shows there.
+void drawSkybox(Device& device, Framebuffer& target, const render::CameraView& camera, const Texture& cube,
+                render::DebugShading debug = render::DebugShading::None);
 
 enum class SurfaceModel : uint8_t {
   Reflect,         // mirror: the environment along reflect(I, N)
@@ -68,10 +71,13 @@ struct SurfaceMaterial {
   Vec4 totalInternalReflectionMark{0.0f, 0.0f, 0.0f, 0.0f};
 };
 
-// Draws a mesh with an environment-mapped surface (depth tested against what is there).
+// Draws a mesh with an environment-mapped surface (depth tested against what is there). With
+// debug shading: the world normal, the sphere-map coordinates as uv (the cube-map models have
+// none), and the level of detail of the surface's main lookup (the reflected direction, the
+// refracted one for the glass models, the sphere map).
 void drawEnvironmentMapped(Device& device, Framebuffer& target, const render::CameraView& camera,
                            const io::Mesh& mesh, const Mat4& worldFromObject, const Texture& cube,
-                           const SurfaceMaterial& material);
+                           const SurfaceMaterial& material, render::DebugShading debug = render::DebugShading::None);
 
 // A cube map re-rendered from a point: six views of a scene (with the skybox behind) into the
 // faces of a cube texture, then mipmapped.

@@ -42,23 +42,36 @@ struct QuadVertexShader final : VertexShader {
 struct QuadFragmentShader final : FragmentShader {
   Vec4 color{0.0f, 0.0f, 0.0f, 0.0f};
   bool farDepth = false;
+  // Debug shading: the quad's own (untextured) surface with its plane normal.
+  render::DebugShading debug = render::DebugShading::None;
+  Vec3 normal{0.0f, 0.0f, 0.0f};
   void run(const FragmentInput&, FragmentOutput& out) const override {
-    out.color[0] = Vec4v(Float(color.x), Float(color.y), Float(color.z), Float(color.w));
+    if (debug != render::DebugShading::None) {
+      render::DebugSurface surface;
+      surface.normal = Vec3v(Float(normal.x), Float(normal.y), Float(normal.z));
+      out.color[0] = render::debugColor(debug, surface);
+    } else {
+      out.color[0] = Vec4v(Float(color.x), Float(color.y), Float(color.z), Float(color.w));
+    }
     if (farDepth) out.depth = Float(1.0f);
   }
 };
 
 // Samples the reflection texture at the mirror point's own window position, then applies the same
-// surface blend the stencil method does with the blender.
+// surface blend the stencil method does with the blender. With debug shading the texture holds
+// the debug view of the reflected world and is shown without the glass, as the stencil method
+// shows it.
 struct ProjectiveFragmentShader final : FragmentShader {
   const Texture* texture = nullptr;
   SamplerState sampler;
   Vec4 surface;
+  bool debug = false;
   void run(const FragmentInput& in, FragmentOutput& out) const override {
     const Vec4v& q = varyingsOf<QuadVaryings>(in).projected;
     const Float s = q.x / q.w * 0.5f + 0.5f, t = q.y / q.w * 0.5f + 0.5f;
     const Vec3v reflected = sample(*texture, sampler, Vec3v(s, t, Float(0.0f))).xyz();
-    const Vec3v c = mix(reflected, Vec3v(Float(surface.x), Float(surface.y), Float(surface.z)), Float(surface.w));
+    const float glass = debug ? 0.0f : surface.w;
+    const Vec3v c = mix(reflected, Vec3v(Float(surface.x), Float(surface.y), Float(surface.z)), Float(glass));
     out.color[0] = Vec4v(c, Float(1.0f));
   }
 };
@@ -179,6 +192,8 @@ class StencilMirrorRenderer {
         // No deeper reflection: the mirror shows its own colour.
         QuadFragmentShader fs;
         fs.color = Vec4(options_.deepestColor, 1.0f);
+        fs.debug = scene_.debugShading();
+        fs.normal = plane.xyz();
         pass.state.depthStencil.front = pass.state.depthStencil.back = stencilFace(CompareFunc::Equal, ref, StencilOp::Keep);
         measure(level, [&] { drawQuad(device_, target_, camera_, pass, fs, false); });
         continue;
@@ -216,6 +231,8 @@ class StencilMirrorRenderer {
       glass.state.blend.dstRgb = BlendFactor::OneMinusSrcAlpha;
       glass.state.blend.srcAlpha = BlendFactor::Zero;  // the framebuffer keeps its (opaque) alpha
       glass.state.blend.dstAlpha = BlendFactor::One;
+      // Debug views show the reflected world's view in the mirror, not the glass over it.
+      if (scene_.debugShading() != render::DebugShading::None) glass.state.blend.colorWriteMask = 0;
       QuadFragmentShader glassShader;
       glassShader.color = options_.surfaceColor;
       measure(child, [&] { drawQuad(device_, target_, camera_, glass, glassShader, false); });
@@ -282,6 +299,7 @@ void renderTextureMirror(Device& device, Framebuffer& target, render::SceneRende
   fs.sampler.magFilter = Filter::Linear;
   fs.sampler.wrapS = fs.sampler.wrapT = Wrap::ClampToEdge;
   fs.surface = options.surfaceColor;
+  fs.debug = scene.debugShading() != render::DebugShading::None;
   QuadPass pass;
   pass.corners = mirror.corners();
   pass.state.depthStencil.depthTest = true;

@@ -81,6 +81,7 @@ io::Result<io::Image8> renderDemoView(const std::string& name, int width, int he
   o.width = width;
   o.height = height;
   o.frame = frame;
+  o.debugShading = inspect::viewShading(view);
   std::optional<inspect::ViewCapture> capture;
   if (view != inspect::View::Color)
     o.onImageTarget = [&](Framebuffer& target) { capture.emplace(view, device, target); };
@@ -180,8 +181,6 @@ std::string runViewer(const scene::SceneDescription& scene, const ViewerOptions&
 
     device.resetStatistics();
     io::Image8 image;
-    // Demos draw with their own shaders: views that need the scene's debug shading show colour.
-    const bool demoLacksView = source >= 0 && inspect::viewShading(view) != render::DebugShading::None;
     if (source < 0) {
       render::CameraView camera = sceneCamera;
       if (orbit.moved) {
@@ -191,7 +190,7 @@ std::string runViewer(const scene::SceneDescription& scene, const ViewerOptions&
       image = inspect::renderSceneView(**renderer, device, *framebuffer, camera, view);
     } else {
       auto shown = renderDemoView(demos[size_t(source)].name, width, height, demoFrame++,
-                                  demoLacksView ? inspect::View::Color : view, device);
+                                  view, device);
       if (!shown) return shown.error().toString();
       image = std::move(*shown);
     }
@@ -203,9 +202,8 @@ std::string runViewer(const scene::SceneDescription& scene, const ViewerOptions&
     fps = fps == 0.0 ? 1.0 / std::max(seconds, 1e-6) : fps * 0.8 + 0.2 / std::max(seconds, 1e-6);
     if (hud) {
       char title[160];
-      std::snprintf(title, sizeof title, "%.1f FPS  %s  VIEW %s%s  (KEYS 0-9 V N B H R P Q)", fps,
-                    source < 0 ? "SCENE" : demos[size_t(source)].name, inspect::viewName(view),
-                    demoLacksView ? " (N/A FOR DEMOS)" : "");
+      std::snprintf(title, sizeof title, "%.1f FPS  %s  VIEW %s  (KEYS 0-9 V N B H R P Q)", fps,
+                    source < 0 ? "SCENE" : demos[size_t(source)].name, inspect::viewName(view));
       const std::string text = std::string(title) + "\n" + inspect::formatStatisticsShort(stats);
       const int h = 5 * inspect::kLineAdvance + 6;
       inspect::shadeRect(image, 0, height - h, width, h, inspect::Rgb{0, 0, 0}, 0.65f);

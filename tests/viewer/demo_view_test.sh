@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `glint demo NAME --view V` and `--stats` through the CLI: the colour view is the demo's image
-# unchanged, the debug views are other images of the same size, the views that need the scene
-# renderer's debug shading are refused, and --stats prints the frame's counters.
+# unchanged, every debug view (the counting ones and the debug-shading ones) is another image of
+# the same size, an unknown view is refused without output, and --stats prints the frame's counters.
 # Usage: demo_view_test.sh GLINT IMAGE_COMPARE WORKDIR
 set -euo pipefail
 glint=$1 compare=$2 out=$3
@@ -12,17 +12,18 @@ rm -f "$out"/demo_*.png
 "$glint" demo mirror --size $size -o "$out/demo_plain.png" >/dev/null
 "$glint" demo mirror --size $size --view color -o "$out/demo_color.png" >/dev/null
 "$compare" same "$out/demo_color.png" "$out/demo_plain.png"
-for view in depth stencil overdraw triangles culled early-z; do
+for view in depth stencil overdraw triangles culled early-z normals uv mip; do
   "$glint" demo mirror --size $size --view $view -o "$out/demo_$view.png" >/dev/null
   "$compare" differ "$out/demo_$view.png" "$out/demo_plain.png"
 done
 "$compare" differ "$out/demo_overdraw.png" "$out/demo_depth.png"
+"$compare" differ "$out/demo_normals.png" "$out/demo_uv.png"
 
-if "$glint" demo mirror --size $size --view normals -o "$out/demo_normals.png" 2>"$out/normals.err"; then
-  echo "demo --view normals should be refused"; exit 1
+if "$glint" demo mirror --size $size --view no-such-view -o "$out/demo_bad.png" 2>"$out/bad.err"; then
+  echo "demo --view no-such-view should be refused"; exit 1
 fi
-grep -q "demos draw with their own shaders" "$out/normals.err"
-[ ! -e "$out/demo_normals.png" ]
+grep -q "unknown view" "$out/bad.err"
+[ ! -e "$out/demo_bad.png" ]
 
 stats=$("$glint" demo shading --size $size --stats -o "$out/demo_stats.png")
 echo "$stats" | grep -q "statistics per frame (1 frame):"
