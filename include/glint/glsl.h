@@ -96,6 +96,17 @@ struct ActiveAttribute {
   int location = 0;
 };
 
+// The layout qualifiers of a linked program's geometry and tessellation stages (what
+// glGetProgramiv's GEOMETRY_* and TESS_* queries report).
+struct StageLayouts {
+  bool geometry = false, tessControl = false, tessEvaluation = false;  // stages present
+  Primitive geometryInput = Primitive::Triangles;        // Points, Lines or Triangles
+  Primitive geometryOutput = Primitive::TriangleStrip;   // Points, LineStrip or TriangleStrip
+  int geometryMaxVertices = 0, geometryInvocations = 1;  // layout(max_vertices), layout(invocations)
+  int tessControlOutputVertices = 0;                     // layout(vertices)
+  TessLayout tess;                                       // the evaluation shader's input layout
+};
+
 class Program {
  public:
   static CompileResult compile(std::string_view vertexSource, std::string_view fragmentSource,
@@ -135,6 +146,8 @@ class Program {
   // A null texture unbinds; sampling an unbound unit returns (0, 0, 0, 1).
   bool bindTexture(int unit, const Texture* texture, const SamplerState& sampler);
   bool bindTexture(std::string_view samplerName, const Texture* texture, const SamplerState& sampler);
+
+  StageLayouts stageLayouts() const;
 
   int attributeLocation(std::string_view name) const;  // -1 when not an active attribute
   int fragDataLocation(std::string_view name) const;   // -1 when not an active output

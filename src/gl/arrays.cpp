@@ -118,7 +118,8 @@ uint32_t readIndex(GLenum type, const void* indices, size_t i, size_t indexBytes
   }
 }
 
-bool validMode(GLenum mode) { return mode <= GL_POLYGON; }
+// GL_PATCHES (GL 4.0) too: whether the current program may draw it is programDrawModeError's.
+bool validMode(GLenum mode) { return mode <= GL_POLYGON || mode == GL_PATCHES; }
 
 // Large enough for any element of a 32-bit index at any int stride, small enough not to overflow.
 constexpr size_t kUnboundedClientBytes = size_t(1) << 62;
@@ -216,6 +217,7 @@ void drawElements(GlContext& c, GLenum mode, GLsizei count, GLenum type, const v
   if (!validMode(mode)) return setError(c, GL_INVALID_ENUM);
   if (count < 0) return setError(c, GL_INVALID_VALUE);
   if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT) return setError(c, GL_INVALID_ENUM);
+  if (GLenum e = programDrawModeError(c, mode)) return setError(c, e);
   if (count == 0) return;
   bool ok;
   size_t readableBytes = 0;
@@ -415,6 +417,7 @@ GLINT_GL_API void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei coun
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (!validMode(mode)) return setError(c, GL_INVALID_ENUM);
     if (count < 0 || first < 0) return setError(c, GL_INVALID_VALUE);
+    if (GLenum e = programDrawModeError(c, mode)) return setError(c, e);
     drawArraysNow(c, mode, uint32_t(first), uint32_t(count), 0, nullptr);
   });
 }

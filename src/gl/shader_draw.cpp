@@ -79,6 +79,7 @@ Primitive primitiveFor(GLenum mode) {
     case GL_QUADS: return Primitive::Quads;
     case GL_QUAD_STRIP: return Primitive::QuadStrip;
     case GL_POLYGON: return Primitive::Polygon;
+    case GL_PATCHES: return Primitive::Patches;
     default: return Primitive::Triangles;
   }
 }
@@ -171,6 +172,8 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   call.program = &p.program->program();
   call.state = s->renderState;
   call.target = fb;
+  call.patchVertices = s->patchVertices;
+  call.patchDefaultLevels = s->patchDefaultLevels;
   // Device::draw shades the vertices before it returns; the fragment stage runs at the flush,
   // so the program object stays alive (and unchanged, settleProgram) until then.
   c.frame.keepAlive.push_back(s->current);
@@ -200,7 +203,9 @@ int queryShaderState(GlContext& c, GLenum pname, double* v) {
     case GL_MAX_VARYING_FLOATS: v[0] = kMaxVaryings; return 1;
     case GL_MAX_VERTEX_UNIFORM_COMPONENTS: case GL_MAX_FRAGMENT_UNIFORM_COMPONENTS: v[0] = 4096; return 1;
     case GL_DRAW_BUFFER0: v[0] = c.s.colorBuffer.drawBuffer; return 1;
-    default: return queryVertexArrayState(c, pname, v);
+    default:
+      if (const int n = queryStageState(c, pname, v)) return n;
+      return queryVertexArrayState(c, pname, v);
   }
 }
 

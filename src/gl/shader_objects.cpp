@@ -59,7 +59,29 @@ void main() {
 )";
 constexpr const char* kDefaultFragmentShader = "#version 110\nvoid main() { gl_FragColor = gl_Color; }\n";
 
-bool isShaderType(GLenum t) { return t == GL_VERTEX_SHADER || t == GL_FRAGMENT_SHADER; }
+// Geometry shaders are GL 3.2, tessellation shaders GL 4.0 (ARB_tessellation_shader) in a core
+// profile of that version or later. The compatibility context takes them too: Mesa's
+// compatibility context (GL 4.5) does, and programs written for it pass them there.
+bool isShaderType(GlContext& c, GLenum t) {
+  const ShaderState& s = shaderState(c);
+  const int version = s.coreMajor * 10 + s.coreMinor;
+  switch (t) {
+    case GL_VERTEX_SHADER: case GL_FRAGMENT_SHADER: return true;
+    case GL_GEOMETRY_SHADER: return version == 0 || version >= 32;
+    case GL_TESS_CONTROL_SHADER: case GL_TESS_EVALUATION_SHADER: return version == 0 || version >= 40;
+    default: return false;
+  }
+}
+
+glsl::Stage stageOf(GLenum type) {
+  switch (type) {
+    case GL_VERTEX_SHADER: return glsl::Stage::Vertex;
+    case GL_TESS_CONTROL_SHADER: return glsl::Stage::TessControl;
+    case GL_TESS_EVALUATION_SHADER: return glsl::Stage::TessEvaluation;
+    case GL_GEOMETRY_SHADER: return glsl::Stage::Geometry;
+    default: return glsl::Stage::Fragment;
+  }
+}
 
 // GL 2.1 section 2.15: a name of the wrong kind is INVALID_OPERATION, an unknown one
 // INVALID_VALUE.
@@ -133,8 +155,7 @@ void linkProgram(GlContext& c, ProgramObject& p) {
   p.linked = false;
   p.validated = false;
   p.log.clear();
-  const ShaderObject* vs = nullptr;
-  const ShaderObject* fs = nullptr;
+  const ShaderObject* stages[5] = {};  // indexed like glsl::Stage
   for (GLuint name : p.attached) {
     auto it = s.shaders.find(name);
     if (it == s.shaders.end()) continue;
@@ -143,21 +164,49 @@ void linkProgram(GlContext& c, ProgramObject& p) {
       p.log = "error: linking with an uncompiled shader\n";
       return;
     }
-    const ShaderObject*& slot = sh.type == GL_VERTEX_SHADER ? vs : fs;
+    const ShaderObject*& slot = stages[int(stageOf(sh.type))];
     if (slot) {
       p.log = "error: glint links one shader per stage (several were attached)\n";
       return;
     }
     slot = &sh;
   }
-  if (!vs && !fs) {
+  const ShaderObject* vs = stages[int(glsl::Stage::Vertex)];
+  const ShaderObject* fs = stages[int(glsl::Stage::Fragment)];
+  const ShaderObject* tcs = stages[int(glsl::Stage::TessControl)];
+  const ShaderObject* tes = stages[int(glsl::Stage::TessEvaluation)];
+  const ShaderObject* gs = stages[int(glsl::Stage::Geometry)];
+  if (!vs && !fs && !tcs && !tes && !gs) {
     p.log = "error: no shaders attached\n";
+    return;
+  }
+  // GL 4.6 section 7.3 (LinkProgram): a non-separable program with tessellation or geometry
+  // shaders needs a vertex shader, and a control shader needs an evaluation shader.
+  if ((tcs || tes || gs) && !vs) {
+    p.log = std::string("error: a program with ") + (gs ? "a geometry" : "tessellation") + " shader needs a vertex shader\n";
+    return;
+  }
+  if (tcs && !tes) {
+    p.log = "error: a tessellation control shader needs a tessellation evaluation shader\n";
     return;
   }
   glsl::CompileOptions options;
   for (const auto& [name, index] : p.boundAttributes) options.attributeLocations.push_back({name, index});
   options.fragDataLocations = p.boundFragData;
-  glsl::CompileResult r = glsl::Program::compile(vs ? vs->source : kDefaultVertexShader, fs ? fs->source : kDefaultFragmentShader, options);
+  // Vertex + fragment programs take the two-stage path (compatibility built-ins included).
+  auto compile = [&](const glsl::CompileOptions& o) {
+    const std::string_view vertex = vs ? std::string_view(vs->source) : kDefaultVertexShader;
+    const std::string_view fragment = fs ? std::string_view(fs->source) : kDefaultFragmentShader;
+    if (!tcs && !tes && !gs) return glsl::Program::compile(vertex, fragment, o);
+    glsl::ShaderStages all;
+    all.vertex.glsl = vertex;
+    all.fragment.glsl = fragment;
+    if (tcs) all.tessControl.glsl = tcs->source;
+    if (tes) all.tessEvaluation.glsl = tes->source;
+    if (gs) all.geometry.glsl = gs->source;
+    return glsl::Program::compile(all, o);
+  };
+  glsl::CompileResult r = compile(options);
   if (!r.ok()) {
     p.log = r.log.empty() ? std::string("error: link failed\n") : r.log;
     return;
@@ -189,7 +238,7 @@ void linkProgram(GlContext& c, ProgramObject& p) {
       used |= 1u << loc;
       again.attributeLocations.push_back({a.name, loc});
     }
-    r = glsl::Program::compile(vs ? vs->source : kDefaultVertexShader, fs ? fs->source : kDefaultFragmentShader, again);
+    r = compile(again);
     if (!r.ok()) {
       p.log = r.log;
       return;
@@ -234,12 +283,13 @@ void linkProgram(GlContext& c, ProgramObject& p) {
       p.locations.push_back({u.arraySize > 1 ? u.name + "[" + std::to_string(e) + "]" : u.name, u, e});
   }
   p.writesPointSize = false;
+  p.layouts = p.program->stageLayouts();
   p.unitTexture.fill(nullptr);
   p.linked = true;
 }
 
 GLuint createShader(GlContext& c, GLenum type) {
-  if (!isShaderType(type)) return setError(c, GL_INVALID_ENUM), 0u;
+  if (!isShaderType(c, type)) return setError(c, GL_INVALID_ENUM), 0u;
   ShaderState& s = shaderState(c);
   auto sh = std::make_shared<ShaderObject>();
   sh->name = s.nextName++;
@@ -300,6 +350,61 @@ void getShaderiv(GlContext& c, GLuint name, GLenum pname, GLint* params) {
   }
 }
 
+GLenum primitiveEnum(Primitive t) {
+  switch (t) {
+    case Primitive::Points: return GL_POINTS;
+    case Primitive::Lines: return GL_LINES;
+    case Primitive::LineStrip: return GL_LINE_STRIP;
+    case Primitive::TriangleStrip: return GL_TRIANGLE_STRIP;
+    default: return GL_TRIANGLES;
+  }
+}
+
+// glGetProgramiv's geometry (GL 3.2 section 6.1.16, GL 4.0 for invocations) and tessellation
+// (GL 4.0 section 6.1.18) layout queries: INVALID_OPERATION for a program that is not linked or
+// has no shader of that stage. False for any other pname.
+bool stageLayoutQuery(GlContext& c, const ProgramObject& p, GLenum pname, GLint* params) {
+  const glsl::StageLayouts& l = p.layouts;
+  const ShaderState& s = shaderState(c);
+  const int version = s.coreMajor * 10 + s.coreMinor;
+  const bool geometryNames = version == 0 || version >= 32, tessNames = version == 0 || version >= 40;
+  bool has = false;
+  GLint value = 0;
+  switch (pname) {
+    case GL_GEOMETRY_VERTICES_OUT: has = l.geometry; value = l.geometryMaxVertices; break;
+    case GL_GEOMETRY_INPUT_TYPE: has = l.geometry; value = GLint(primitiveEnum(l.geometryInput)); break;
+    case GL_GEOMETRY_OUTPUT_TYPE: has = l.geometry; value = GLint(primitiveEnum(l.geometryOutput)); break;
+    case GL_GEOMETRY_SHADER_INVOCATIONS:
+      if (!tessNames) return false;
+      has = l.geometry;
+      value = l.geometryInvocations;
+      break;
+    case GL_TESS_CONTROL_OUTPUT_VERTICES: has = l.tessControl; value = l.tessControlOutputVertices; break;
+    case GL_TESS_GEN_MODE:
+      has = l.tessEvaluation;
+      value = l.tess.domain == TessDomain::Quads ? GL_QUADS : l.tess.domain == TessDomain::Isolines ? GL_ISOLINES : GL_TRIANGLES;
+      break;
+    case GL_TESS_GEN_SPACING:
+      has = l.tessEvaluation;
+      value = l.tess.spacing == TessSpacing::FractionalEven  ? GL_FRACTIONAL_EVEN
+              : l.tess.spacing == TessSpacing::FractionalOdd ? GL_FRACTIONAL_ODD
+                                                             : GL_EQUAL;
+      break;
+    case GL_TESS_GEN_VERTEX_ORDER: has = l.tessEvaluation; value = l.tess.clockwise ? GL_CW : GL_CCW; break;
+    case GL_TESS_GEN_POINT_MODE: has = l.tessEvaluation; value = l.tess.pointMode ? GL_TRUE : GL_FALSE; break;
+    default: return false;
+  }
+  const bool geometry = pname == GL_GEOMETRY_VERTICES_OUT || pname == GL_GEOMETRY_INPUT_TYPE || pname == GL_GEOMETRY_OUTPUT_TYPE ||
+                        pname == GL_GEOMETRY_SHADER_INVOCATIONS;
+  if (!(geometry ? geometryNames : tessNames)) return false;
+  if (!p.linked || !has) {
+    setError(c, GL_INVALID_OPERATION);
+    return true;
+  }
+  *params = value;
+  return true;
+}
+
 size_t maxNameLength(const auto& list, auto nameOf) {
   size_t n = 0;
   for (const auto& v : list) n = std::max(n, nameOf(v).size() + 1);
@@ -323,7 +428,8 @@ void getProgramiv(GlContext& c, GLuint name, GLenum pname, GLint* params) {
     case GL_ACTIVE_UNIFORM_MAX_LENGTH:
       *params = p->linked ? GLint(maxNameLength(p->uniforms, [](const glsl::ActiveUniform& u) { return reportedName(u); })) : 0;
       break;
-    default: setError(c, GL_INVALID_ENUM);
+    default:
+      if (!stageLayoutQuery(c, *p, pname, params)) setError(c, GL_INVALID_ENUM);
   }
 }
 
@@ -361,8 +467,7 @@ GLINT_GL_API void GLAPIENTRY glCompileShader(GLuint shader) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     ShaderObject* sh = findShader(c, shader);
     if (!sh) return;
-    const glint::glsl::StageCheck r =
-        glint::glsl::checkStage(sh->type == GL_VERTEX_SHADER ? glint::glsl::Stage::Vertex : glint::glsl::Stage::Fragment, sh->source);
+    const glint::glsl::StageCheck r = glint::glsl::checkStage(stageOf(sh->type), sh->source);
     sh->compiled = r.ok;
     sh->log = r.log;
   });

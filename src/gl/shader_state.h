@@ -70,6 +70,7 @@ struct ProgramObject {
   };
   std::vector<BuiltinUniform> builtins;
   bool writesPointSize = false;
+  glsl::StageLayouts layouts;  // of the last successful link (geometry and tessellation layouts)
   // What each texture unit was last bound to in the program (rebinding waits for queued draws).
   std::array<const Texture*, kMaxTextureUnits> unitTexture{};
   std::array<SamplerState, kMaxTextureUnits> unitSampler{};
@@ -116,6 +117,9 @@ struct ShaderState {
   uint64_t renderStateSerial = 0;
   const RenderState* renderState = nullptr;
   std::weak_ptr<void> frameToken;
+  // glPatchParameteri / glPatchParameterfv (GL 4.0 section 2.6.1, ARB_tessellation_shader).
+  int patchVertices = 3;
+  TessLevels patchDefaultLevels;
   ShaderState() {
     for (Vec4& v : genericCurrent) v = Vec4(0.0f, 0.0f, 0.0f, 1.0f);
   }
@@ -150,8 +154,15 @@ bool* shaderCapabilityFlag(GlContext& c, GLenum cap);
 // GL_MAX_* shader limits) into `values`; returns how many (0: not one of these).
 int queryShaderState(GlContext& c, GLenum pname, double* values);
 int queryVertexArrayState(GlContext& c, GLenum pname, double* values);  // shader_vertex_arrays.cpp
+int queryStageState(GlContext& c, GLenum pname, double* values);  // shader_stages.cpp: patches, geometry/tessellation limits
 
 // ---- hooks for the drawing code -------------------------------------------------------------
+
+// arrays.cpp's draw commands (shader_stages.cpp): GL_INVALID_OPERATION when the current
+// program cannot draw `mode` (GL 4.6 sections 10.1, 11.2, 11.3.1: PATCHES needs a tessellation
+// evaluation shader, which draws nothing else; a geometry shader's input type must match the
+// primitives that reach it), else GL_NO_ERROR.
+GLenum programDrawModeError(GlContext& c, GLenum mode);
 
 // draw.cpp's drawAttributes: when a program is in use, draws with it (the streams come in
 // AttribSlot order; generic attributes are added here) and returns true.

@@ -146,7 +146,9 @@ FrontEndResult compileToSpirv(std::string_view vertexSource, std::string_view fr
 StageCheck checkStage(Stage stage, std::string_view source) {
   initializeGlslang();
   std::lock_guard lock(glslangMutex());
-  glslang::TShader shader(stage == Stage::Vertex ? EShLangVertex : EShLangFragment);
+  static constexpr EShLanguage kLanguages[kStageCount] = {EShLangVertex, EShLangFragment, EShLangTessControl,
+                                                         EShLangTessEvaluation, EShLangGeometry};
+  glslang::TShader shader(kLanguages[int(stage)]);
   StageCheck result;
   const std::string rewritten = rewriteFtransform(source);
   const char* text = rewritten.data();

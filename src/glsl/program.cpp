@@ -758,6 +758,20 @@ Program::~Program() = default;
 
 const glint::Program& Program::program() const { return impl_->program; }
 
+StageLayouts Program::stageLayouts() const {
+  StageLayouts l;
+  l.geometry = impl_->program.geometry != nullptr;
+  l.tessControl = impl_->program.tessControl != nullptr;
+  l.tessEvaluation = impl_->program.tessEvaluation != nullptr;
+  l.geometryInput = impl_->gs.exe.geometryInput;
+  l.geometryOutput = impl_->gs.exe.geometryOutput;
+  l.geometryMaxVertices = impl_->gs.exe.outputVertices;
+  l.geometryInvocations = std::max(impl_->gs.exe.invocations, 1);
+  l.tessControlOutputVertices = impl_->tcs.exe.outputVertices;
+  l.tess = impl_->tes.exe.tessLayout;
+  return l;
+}
+
 namespace {
 
 // Writes `count` scalars through `convert` into the uniform named `name`; false when absent or
@@ -920,7 +934,7 @@ const uint32_t* uniformBits(const Executable& x, std::string_view name, size_t c
 }
 
 template <class T>
-bool readUniform(const Program::Impl& impl, const Executable* const (&stages)[2], std::string_view name, std::span<T> values) {
+bool readUniform(const Program::Impl& impl, const Executable* const (&stages)[5], std::string_view name, std::span<T> values) {
   (void)impl;
   for (const Executable* x : stages) {
     ScalarKind kind;
@@ -945,12 +959,12 @@ bool readUniform(const Program::Impl& impl, const Executable* const (&stages)[2]
 }  // namespace
 
 bool Program::getUniform(std::string_view name, std::span<float> values) const {
-  const Executable* const stages[2] = {&impl_->vs.exe, &impl_->fs.exe};
+  const Executable* const stages[5] = {&impl_->vs.exe, &impl_->fs.exe, &impl_->tcs.exe, &impl_->tes.exe, &impl_->gs.exe};
   return readUniform(*impl_, stages, name, values);
 }
 
 bool Program::getUniform(std::string_view name, std::span<int32_t> values) const {
-  const Executable* const stages[2] = {&impl_->vs.exe, &impl_->fs.exe};
+  const Executable* const stages[5] = {&impl_->vs.exe, &impl_->fs.exe, &impl_->tcs.exe, &impl_->tes.exe, &impl_->gs.exe};
   for (const Executable* x : stages) {
     const std::vector<size_t> slots = samplerSlots(*x, name);
     if (!slots.empty()) {
@@ -968,7 +982,8 @@ std::vector<ActiveUniform> Program::activeUniforms() const {
       if (a.name == name) return true;
     return false;
   };
-  for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe}) {
+  // Every stage's, vertex and fragment first (as a two-stage program lists them).
+  for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe, &impl_->tcs.exe, &impl_->tes.exe, &impl_->gs.exe}) {
     for (const UniformVar& u : x->uniforms) {
       if (known(u.name)) continue;
       ActiveUniform a;
