@@ -577,8 +577,11 @@ std::string Program::Impl::linkPerVertex(StageState& producer, bool producerArra
       default: continue;
     }
     const InterfaceVar* out = matchOutput(producer.exe.outputs, in, producerArrayed, false);
-    if (!out) return std::string("link: ") + consumerName + " shader input '" + in.name + "' is not written by the previous stage";
-    if (out->kinds.size() != in.kinds.size()) return "link: varying '" + in.name + "' has different types in two stages";
+    // An input the previous stage does not write is undefined, not a link error (Mesa warns);
+    // its registers are left as they are.
+    if (!out) continue;
+    if (out->kinds.size() != in.kinds.size())
+      return std::string("link: ") + consumerName + " shader input '" + in.name + "' has a different type in the previous stage";
     for (size_t k = 0; k < in.kinds.size(); ++k) {
       if (slot >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
       consumer.vertexInputs.push_back(VertexLink{Reg(in.base + k), in.stride, in.vertices, slot, in.kinds[k]});
