@@ -483,6 +483,10 @@ struct Device::Impl {
     patchJob.clipPlanes = job.clipPlanes;
     const uint32_t n = uint32_t(call.patchVertices);
     uint32_t runStart = 0;
+    // A geometry shader's gl_PrimitiveIDIn counts the primitives it is given (GLSL 4.50 section
+    // 7.1.4), i.e. the tessellator's, not the patches; draws with a geometry shader run in one
+    // chunk, so the count starts at the draw's first.
+    uint32_t geometryPrimitiveId = primitiveId;
     for (uint32_t i = 0; i < count; ++i) {
       if (c.slots[i] == kRestartMarker) {
         runStart = i + 1;
@@ -505,8 +509,10 @@ struct Device::Impl {
         p.provoking = p.v[per - 1];
         p.primitiveId = id;
         ++c.primitivesAssembled;
-        if (call.program->geometry)
+        if (call.program->geometry) {
+          p.primitiveId = geometryPrimitiveId++;
           runGeometryShader(c, draw, p, &c.tessVertices);
+        }
         else
           processPrimitive(c, c.tessVertices, p, nullptr, carry, type);
       }
