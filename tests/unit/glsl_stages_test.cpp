@@ -590,14 +590,19 @@ TEST(GlslStages, LinkErrorsNameTheStage) {
   glsl::CompileResult r = glsl::Program::compile(stages);
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.log.find("tessellation evaluation"), std::string::npos) << r.log;
-  // A geometry shader reading an input nobody writes.
+  // A geometry shader input whose type differs from the vertex shader's output. (An input no
+  // stage writes links, its value undefined, as Mesa links it.)
   stages = {};
-  stages.vertex.glsl = "#version 330 core\nlayout(location = 0) in vec4 pos;\nvoid main() { gl_Position = pos; }\n";
+  stages.vertex.glsl = "#version 330 core\nlayout(location = 0) in vec4 pos;\nout vec2 vNormal;\n"
+                       "void main() { vNormal = pos.xy; gl_Position = pos; }\n";
   stages.geometry.glsl = kNormalGs;
   stages.fragment.glsl = kColorFs;
   r = glsl::Program::compile(stages);
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.log.find("vNormal"), std::string::npos) << r.log;
+  stages.vertex.glsl = "#version 330 core\nlayout(location = 0) in vec4 pos;\nvoid main() { gl_Position = pos; }\n";
+  r = glsl::Program::compile(stages);
+  EXPECT_TRUE(r.ok()) << r.log;
   // glslang's own errors name the stage and the line.
   stages.geometry.glsl = "#version 330 core\nlayout(triangles) in;\nlayout(points, max_vertices = 1) out;\nvoid main() {\n  EmitVertex(;\n}\n";
   r = glsl::Program::compile(stages);
