@@ -136,7 +136,7 @@ class Program {
   // Reads `values.size()` scalars of a uniform (as setUniform names it), converted; false when absent.
   bool getUniform(std::string_view name, std::span<float> values) const;
   bool getUniform(std::string_view name, std::span<int32_t> values) const;
-  // Every active uniform of both stages (samplers included), each name once.
+  // Every active uniform of every stage (samplers included), each name once.
   std::vector<ActiveUniform> activeUniforms() const;
   std::vector<ActiveAttribute> activeAttributes() const;
   // The texture unit a sampler uniform ("tex", "texs[1]") reads; -1 when no such sampler.

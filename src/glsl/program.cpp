@@ -1036,7 +1036,7 @@ std::vector<ActiveAttribute> Program::activeAttributes() const {
 }
 
 int Program::samplerUnit(std::string_view name) const {
-  for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe})
+  for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe, &impl_->tcs.exe, &impl_->tes.exe, &impl_->gs.exe})
     for (size_t slot : samplerSlots(*x, name)) return x->samplers[slot].unit;
   return -1;
 }
