@@ -216,8 +216,8 @@ void drawElements(GlContext& c, GLenum mode, GLsizei count, GLenum type, const v
   if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
   if (!validMode(mode)) return setError(c, GL_INVALID_ENUM);
   if (count < 0) return setError(c, GL_INVALID_VALUE);
+  if (GLenum e = programDrawModeError(c, mode)) return setError(c, e);  // before the type, as Mesa
   if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT) return setError(c, GL_INVALID_ENUM);
-  if (GLenum e = programDrawModeError(c, mode)) return setError(c, e);
   if (count == 0) return;
   bool ok;
   size_t readableBytes = 0;

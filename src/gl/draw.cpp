@@ -751,7 +751,7 @@ void submitPendingBatch(GlContext& c) {
 }
 
 void beginPrimitive(GlContext& c, GLenum mode) {
-  if (mode > GL_POLYGON) return setError(c, GL_INVALID_ENUM);
+  if (mode > GL_POLYGON && mode != GL_PATCHES) return setError(c, GL_INVALID_ENUM);
   if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
   if (GLenum e = programDrawModeError(c, mode)) return setError(c, e);
   if (c.boundFramebuffer != 0) {

@@ -12,6 +12,8 @@
  *   links: the input is undefined);
  * - glGetProgramiv of GEOMETRY_* / TESS_* state on programs without that stage or not linked
  *   (INVALID_OPERATION), GL_SHADER_TYPE of the new shader types;
+ * - draw errors in Mesa's order (count, then the program's mode check, then the index type), at
+ *   glDrawArrays / glDrawElements / glBegin, and glBegin(GL_PATCHES) drawing a patch;
  * then a program that did link draws. */
 #include "glsl_stages_oracle.h"
 
@@ -197,6 +199,40 @@ void draw(void)
     oracleReportError("evaluation-defaults");
     glUseProgram(p[0]);
     oracleReportError("use-failed-link");
+
+    /* Draw-time errors and their order: count before the program's mode check, the mode check
+     * before the index type; a zero count is still checked; glBegin too. */
+    const GLfloat none[8] = {0};
+    glUseProgram(0);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, none);
+    glDrawArrays(GL_PATCHES, 0, -1);
+    oracleReportError("patches-negative-count");
+    glDrawArrays(GL_PATCHES, 0, 0);
+    oracleReportError("patches-zero-count");
+    glDrawElements(GL_PATCHES, 3, GL_FLOAT, none);
+    oracleReportError("patches-bad-index-type");
+    glDrawArrays(0x000F, 0, 3);
+    oracleReportError("mode-0x0F");
+    glBegin(GL_PATCHES);
+    oracleReportError("begin-patches-without-program");
+    glEnd();
+    glGetError();
+    glUseProgram(tess);
+    glDrawArrays(GL_TRIANGLES, 0, -1);
+    oracleReportError("triangles-negative-count-tessellation");
+    glBegin(GL_TRIANGLES);
+    oracleReportError("begin-triangles-tessellation");
+    glEnd();
+    glGetError();
+    /* glBegin(GL_PATCHES) with the evaluation program: one patch of generic vertices (left). */
+    glPatchParameteri(GL_PATCH_VERTICES, 3);
+    glBegin(GL_PATCHES);
+    glVertexAttrib2f(0, -0.97f, 0.23f);
+    glVertexAttrib2f(0, -0.43f, 0.27f);
+    glVertexAttrib2f(0, -0.71f, 0.93f);
+    glEnd();
+    oracleReportError("begin-patches-tessellation");
 
     /* Something visible: the vertex + geometry program draws a triangle. */
     const GLfloat triangle[3][2] = {{-0.71f, -0.63f}, {0.67f, -0.59f}, {-0.03f, 0.73f}};
