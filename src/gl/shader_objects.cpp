@@ -368,17 +368,13 @@ bool stageLayoutQuery(GlContext& c, const ProgramObject& p, GLenum pname, GLint*
   const ShaderState& s = shaderState(c);
   const int version = s.coreMajor * 10 + s.coreMinor;
   const bool geometryNames = version == 0 || version >= 32, tessNames = version == 0 || version >= 40;
-  bool has = false;
+  bool has = false, named = tessNames;  // named: the context's version has this pname
   GLint value = 0;
   switch (pname) {
-    case GL_GEOMETRY_VERTICES_OUT: has = l.geometry; value = l.geometryMaxVertices; break;
-    case GL_GEOMETRY_INPUT_TYPE: has = l.geometry; value = GLint(primitiveEnum(l.geometryInput)); break;
-    case GL_GEOMETRY_OUTPUT_TYPE: has = l.geometry; value = GLint(primitiveEnum(l.geometryOutput)); break;
-    case GL_GEOMETRY_SHADER_INVOCATIONS:
-      if (!tessNames) return false;
-      has = l.geometry;
-      value = l.geometryInvocations;
-      break;
+    case GL_GEOMETRY_VERTICES_OUT: named = geometryNames; has = l.geometry; value = l.geometryMaxVertices; break;
+    case GL_GEOMETRY_INPUT_TYPE: named = geometryNames; has = l.geometry; value = GLint(primitiveEnum(l.geometryInput)); break;
+    case GL_GEOMETRY_OUTPUT_TYPE: named = geometryNames; has = l.geometry; value = GLint(primitiveEnum(l.geometryOutput)); break;
+    case GL_GEOMETRY_SHADER_INVOCATIONS: has = l.geometry; value = l.geometryInvocations; break;  // GL 4.0
     case GL_TESS_CONTROL_OUTPUT_VERTICES: has = l.tessControl; value = l.tessControlOutputVertices; break;
     case GL_TESS_GEN_MODE:
       has = l.tessEvaluation;
@@ -394,9 +390,7 @@ bool stageLayoutQuery(GlContext& c, const ProgramObject& p, GLenum pname, GLint*
     case GL_TESS_GEN_POINT_MODE: has = l.tessEvaluation; value = l.tess.pointMode ? GL_TRUE : GL_FALSE; break;
     default: return false;
   }
-  const bool geometry = pname == GL_GEOMETRY_VERTICES_OUT || pname == GL_GEOMETRY_INPUT_TYPE || pname == GL_GEOMETRY_OUTPUT_TYPE ||
-                        pname == GL_GEOMETRY_SHADER_INVOCATIONS;
-  if (!(geometry ? geometryNames : tessNames)) return false;
+  if (!named) return false;
   if (!p.linked || !has) {
     setError(c, GL_INVALID_OPERATION);
     return true;
