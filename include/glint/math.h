@@ -69,8 +69,14 @@ struct TVec4 {
 
 // Component-wise arithmetic for all three sizes, spelled out per component and force-inlined:
 // loops over operator[] made GCC keep TVec<simd::Float> aggregates in memory and move the lanes
-// through the stack; written this way every component stays in a register.
+// through the stack; written this way every component stays in a register. The scalar fallback
+// (GLINT_SIMD_SCALAR) is built to be tested, not to be fast: forced inlining of its lane loops made
+// GCC spend ten times as long on each file (133 s instead of 12 s for src/texture/sampler.cpp).
+#if defined(GLINT_SIMD_SCALAR)
+#define GLINT_INLINE inline
+#else
 #define GLINT_INLINE inline __attribute__((always_inline))
+#endif
 #define GLINT_EACH2(E) E(x), E(y)
 #define GLINT_EACH3(E) E(x), E(y), E(z)
 #define GLINT_EACH4(E) E(x), E(y), E(z), E(w)

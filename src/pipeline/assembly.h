@@ -1,6 +1,7 @@
 // Primitive assembly (GL 1.5 section 2.6.1): turns a run of vertex elements of one primitive type
 // into points, lines and triangles. Quads, quad strips and polygons become triangles here, with
-// the spec's provoking vertex (Table 2.12) and edge flags marking which triangle edges lie on the
+// the spec's provoking vertex (Table 2.12, and GL 3.2's first-vertex convention of the same
+// table) and edge flags marking which triangle edges lie on the
 // original polygon's boundary (for polygon line/point mode). Strips alternate winding so every
 // triangle keeps the orientation of the first.
 //
@@ -28,8 +29,13 @@ uint32_t primitiveCount(Primitive p, size_t count);
 
 // elt(i) returns the element for vertex i of the run; emit(const AssembledPrimitive&) is called
 // for each primitive in order. Incomplete trailing primitives are ignored, as the spec says.
+// `convention` picks the provoking vertex: Last is GL 1.5's (and glProvokingVertex's default),
+// First is GL 3.2 Table 2.12's other column, where quads follow it too (as
+// QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is true in Mesa) and polygons keep their first vertex.
 template <class GetElt, class Emit>
-void assemble(Primitive type, size_t count, uint32_t firstPrimitiveId, GetElt&& elt, Emit&& emit) {
+void assemble(Primitive type, size_t count, uint32_t firstPrimitiveId, ProvokingVertex convention, GetElt&& elt,
+              Emit&& emit) {
+  const bool first = convention == ProvokingVertex::First;
   AssembledPrimitive p{};
   auto point = [&](uint32_t a, uint32_t id) {
     p.v[0] = a;
@@ -44,7 +50,7 @@ void assemble(Primitive type, size_t count, uint32_t firstPrimitiveId, GetElt&& 
     p.v[1] = b;
     p.vertexCount = 2;
     p.edgeMask = 0;
-    p.provoking = b;
+    p.provoking = first ? a : b;
     p.primitiveId = id;
     emit(p);
   };
@@ -75,45 +81,50 @@ void assemble(Primitive type, size_t count, uint32_t firstPrimitiveId, GetElt&& 
       break;
     case Primitive::Triangles:
       for (size_t i = 0; i + 2 < count; i += 3) {
-        uint32_t c = elt(i + 2);
-        triangle(elt(i), elt(i + 1), c, 7, c, id++);
+        uint32_t a = elt(i), c = elt(i + 2);
+        triangle(a, elt(i + 1), c, 7, first ? a : c, id++);
       }
       break;
     case Primitive::TriangleStrip:
+      // Triangle i is (i, i+1, i+2), provoking i+2 (last) or i (first), whichever way it is wound.
       for (size_t i = 0; i + 2 < count; ++i) {
-        uint32_t c = elt(i + 2);
+        uint32_t a = elt(i), b = elt(i + 1), c = elt(i + 2);
+        const uint32_t provoking = first ? a : c;
         if (i & 1)
-          triangle(elt(i + 1), elt(i), c, 7, c, id++);
+          triangle(b, a, c, 7, provoking, id++);
         else
-          triangle(elt(i), elt(i + 1), c, 7, c, id++);
+          triangle(a, b, c, 7, provoking, id++);
       }
       break;
     case Primitive::TriangleFan:
+      // Triangle i is (0, i, i+1): provoking i+1 (last) or i (first; never the hub).
       if (count >= 3) {
         uint32_t hub = elt(0);
         for (size_t i = 1; i + 1 < count; ++i) {
-          uint32_t c = elt(i + 1);
-          triangle(hub, elt(i), c, 7, c, id++);
+          uint32_t b = elt(i), c = elt(i + 1);
+          triangle(hub, b, c, 7, first ? b : c, id++);
         }
       }
       break;
     case Primitive::Quads:
       // Quad (0,1,2,3) -> (0,1,2) + (0,2,3), split along the 0-2 diagonal as Mesa does for smooth
-      // shading; the provoking vertex is the quad's last (Table 2.12: 4i).
+      // shading; the provoking vertex is the quad's last (Table 2.12: 4i) or first (4i - 3).
       for (size_t i = 0; i + 3 < count; i += 4) {
         uint32_t a = elt(i), b = elt(i + 1), c = elt(i + 2), d = elt(i + 3);
-        triangle(a, b, c, 0b011, d, id);
-        triangle(a, c, d, 0b110, d, id);
+        const uint32_t provoking = first ? a : d;
+        triangle(a, b, c, 0b011, provoking, id);
+        triangle(a, c, d, 0b110, provoking, id);
         ++id;
       }
       break;
     case Primitive::QuadStrip:
       // Quad i is the polygon (2i, 2i+1, 2i+3, 2i+2), split like a quad; the provoking vertex is
-      // 2i+3 (Table 2.12: 2i + 2, 1-based).
+      // 2i+3 (Table 2.12: 2i + 2, 1-based) or 2i (first: 2i - 1, 1-based).
       for (size_t i = 0; i + 3 < count; i += 2) {
         uint32_t a = elt(i), b = elt(i + 1), c = elt(i + 2), d = elt(i + 3);
-        triangle(a, b, d, 0b011, d, id);
-        triangle(a, d, c, 0b110, d, id);
+        const uint32_t provoking = first ? a : d;
+        triangle(a, b, d, 0b011, provoking, id);
+        triangle(a, d, c, 0b110, provoking, id);
         ++id;
       }
       break;

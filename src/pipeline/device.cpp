@@ -289,7 +289,8 @@ struct Device::Impl {
       if (runLength > 0) {
         const uint32_t* slots = c.slots.data() + runStart;
         float stippleCarry = 0.0f;
-        assemble(call.primitive, runLength, primitiveId, [&](size_t k) { return slots[k]; },
+        assemble(call.primitive, runLength, primitiveId, draw->state.raster.provokingVertex,
+                 [&](size_t k) { return slots[k]; },
                  [&](const AssembledPrimitive& p) {
                    ++c.primitivesAssembled;
                    if (program.geometry)
@@ -315,6 +316,7 @@ struct Device::Impl {
     const bool needEdges = rs.frontMode != PolygonMode::Fill || rs.backMode != PolygonMode::Fill;
     const uint8_t* edgeFlags = c.edgeFlags.data();
     const bool windows = verts.hasWindow();
+    const bool firstProvokes = rs.provokingVertex == ProvokingVertex::First;
     uint32_t primitiveId = firstPrimitiveId;
     float stippleCarry = 0.0f;
     for (uint32_t i = 0; i + 2 < count; i += 3, ++primitiveId) {
@@ -326,7 +328,7 @@ struct Device::Impl {
         continue;
       }
       if (((c0 | c1 | c2) & kMustClipBits) || !windows) {
-        AssembledPrimitive p{{a, b, d}, 3, 7, d, primitiveId};
+        AssembledPrimitive p{{a, b, d}, 3, 7, firstProvokes ? a : d, primitiveId};
         processPrimitive(c, verts, p, edgeFlags, stippleCarry, Primitive::Triangles);
         continue;
       }
@@ -335,7 +337,7 @@ struct Device::Impl {
       uint8_t edges = 7;
       if (needEdges) edges = uint8_t(edgeFlags[a] | edgeFlags[b] << 1 | edgeFlags[d] << 2);
       const float* v[3] = {verts.vertex(a), verts.vertex(b), verts.vertex(d)};
-      c.setup.unclippedTriangle(v, w, edges, v[2], primitiveId);
+      c.setup.unclippedTriangle(v, w, edges, firstProvokes ? v[0] : v[2], primitiveId);
     }
   }
 
@@ -409,9 +411,8 @@ struct Device::Impl {
    public:
     GsEmitter(Impl& impl, Chunk& c, const DrawContext& draw, Primitive outType, int maxVertices, uint32_t primitiveId,
               const VertexShadingJob& job)
-        : impl_(impl), c_(c), outType_(outType), maxVertices_(maxVertices), primitiveId_(primitiveId), job_(job) {
-      (void)draw;
-    }
+        : impl_(impl), c_(c), outType_(outType), maxVertices_(maxVertices), primitiveId_(primitiveId), job_(job),
+          convention_(draw.state.raster.provokingVertex) {}
     void emitVertex(const GeometryVertex& v) override {
       if (emitted_ >= maxVertices_) return;
       ++emitted_;
@@ -430,7 +431,7 @@ struct Device::Impl {
     }
     void endPrimitive() override {
       float carry = 0.0f;
-      assemble(outType_, strip_.size(), primitiveId_, [&](size_t k) { return strip_[k]; },
+      assemble(outType_, strip_.size(), primitiveId_, convention_, [&](size_t k) { return strip_[k]; },
                [&](const AssembledPrimitive& p) {
                  impl_.processPrimitive(c_, c_.gsVertices, p, nullptr, carry, outType_);
                });
@@ -444,6 +445,7 @@ struct Device::Impl {
     int maxVertices_;
     uint32_t primitiveId_;
     const VertexShadingJob& job_;
+    ProvokingVertex convention_;
     int emitted_ = 0;
     std::vector<uint32_t> strip_;
   };
@@ -464,7 +466,8 @@ struct Device::Impl {
       for (int i = 0; i < layout.clipDistanceCount; ++i) in[k].clipDistance[i] = src[VertexLayout::kClipDistance + i];
       std::memcpy(in[k].varyings, src + layout.varyingOffset(), sizeof(float) * size_t(layout.varyingCount));
     }
-    // Flat shading's provoking vertex is the last vertex of each output primitive.
+    // Flat shading's provoking vertex is the last (or, by the convention, first) vertex of each
+    // output primitive.
     c.gsVertices.reset(layout);
     GsEmitter emitter(*this, c, draw, gs.outputType(), gs.maxVertices(), p.primitiveId, *currentJob);
     gs.run(std::span<const GeometryVertex>(in, size_t(p.vertexCount)), p.primitiveId, emitter);
@@ -506,7 +509,7 @@ struct Device::Impl {
         for (int e = 0; e < per; ++e) p.v[e] = t.indices[k + size_t(e)];
         p.vertexCount = uint8_t(per);
         p.edgeMask = 7;
-        p.provoking = p.v[per - 1];
+        p.provoking = p.v[draw.state.raster.provokingVertex == ProvokingVertex::First ? 0 : per - 1];
         p.primitiveId = id;
         ++c.primitivesAssembled;
         if (call.program->geometry) {

@@ -14,7 +14,12 @@ using simd::Float;
 using simd::Int;
 using simd::Mask;
 
+// Forced inline for speed, except in the scalar fallback (see GLINT_INLINE in glint/math.h).
+#if defined(GLINT_SIMD_SCALAR)
+#define GLINT_TEXEL_INLINE inline
+#else
 #define GLINT_TEXEL_INLINE [[gnu::always_inline]] inline
+#endif
 
 // floor(x) as a float and as an integer, for |x| < 2^22: adding 1.5 * 2^23 rounds x to an
 // integer held in the low mantissa bits, which then read directly as an int (no range checks

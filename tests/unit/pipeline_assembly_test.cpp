@@ -1,7 +1,8 @@
 // Primitive assembly (GL 1.5 section 2.6.1) for all ten primitive types: how many primitives a run
 // of vertices makes, which vertices each uses in which order (strips keep the first triangle's
 // winding), and the provoking vertex of flat shading (Table 2.12: the last vertex of each
-// primitive, the first for polygons, vertex 0 for the closing segment of a line loop).
+// primitive, the first for polygons, vertex 0 for the closing segment of a line loop; GL 3.2's
+// first-vertex convention: the first of each primitive, i for fan triangle (0, i, i+1)).
 // Checked both on pipeline::assemble directly and through the Device with flat-shaded colours.
 #include <gtest/gtest.h>
 
@@ -19,10 +20,10 @@ using pipeline::AssembledPrimitive;
 using test::Harness;
 using test::Vertex;
 
-std::vector<AssembledPrimitive> run(Primitive type, size_t count) {
+std::vector<AssembledPrimitive> run(Primitive type, size_t count, ProvokingVertex convention = ProvokingVertex::Last) {
   std::vector<AssembledPrimitive> out;
   // Elements are 100 + i so element values and positions cannot be confused.
-  pipeline::assemble(type, count, 0, [](size_t i) { return uint32_t(100 + i); },
+  pipeline::assemble(type, count, 0, convention, [](size_t i) { return uint32_t(100 + i); },
                      [&](const AssembledPrimitive& p) { out.push_back(p); });
   return out;
 }
@@ -95,6 +96,40 @@ TEST(Assembly, TrianglesStripsAndFans) {
   for (uint32_t i = 0; i < 3; ++i) {
     EXPECT_EQ(verts(fan[i]), (std::vector<uint32_t>{100, 101 + i, 102 + i}));
     EXPECT_EQ(fan[i].provoking, 102 + i);
+  }
+}
+
+// GL 3.2 Table 2.12, first-vertex column (1-based there): lines 2i-1, strips i, loop i (the
+// closing segment's is vertex n), triangles 3i-2, strip i, fan i+1, quads 4i-3, quad strip 2i-1,
+// polygon 1. Only the provoking vertex changes, never the vertices or their order.
+TEST(Assembly, FirstVertexConvention) {
+  struct Case {
+    Primitive type;
+    size_t count;
+    std::vector<uint32_t> provoking;  // per emitted primitive (both triangles of a quad)
+  };
+  const Case cases[] = {
+      {Primitive::Points, 3, {100, 101, 102}},
+      {Primitive::Lines, 4, {100, 102}},
+      {Primitive::LineStrip, 4, {100, 101, 102}},
+      {Primitive::LineLoop, 4, {100, 101, 102, 103}},
+      {Primitive::Triangles, 6, {100, 103}},
+      {Primitive::TriangleStrip, 5, {100, 101, 102}},
+      {Primitive::TriangleFan, 5, {101, 102, 103}},
+      {Primitive::Quads, 8, {100, 100, 104, 104}},
+      {Primitive::QuadStrip, 6, {100, 100, 102, 102}},
+      {Primitive::Polygon, 5, {100, 100, 100}},
+  };
+  for (const Case& c : cases) {
+    const auto first = run(c.type, c.count, ProvokingVertex::First);
+    const auto last = run(c.type, c.count, ProvokingVertex::Last);
+    ASSERT_EQ(first.size(), c.provoking.size()) << primitiveName(c.type);
+    ASSERT_EQ(first.size(), last.size()) << primitiveName(c.type);
+    for (size_t i = 0; i < first.size(); ++i) {
+      EXPECT_EQ(first[i].provoking, c.provoking[i]) << primitiveName(c.type) << " primitive " << i;
+      EXPECT_EQ(verts(first[i]), verts(last[i])) << primitiveName(c.type) << " primitive " << i;
+      EXPECT_EQ(first[i].edgeMask, last[i].edgeMask) << primitiveName(c.type) << " primitive " << i;
+    }
   }
 }
 
@@ -253,6 +288,43 @@ TEST_F(AssemblyImage, TrianglesStripAndFan) {
     const double a = 2 * std::numbers::pi * (i + 0.5) / 6;
     EXPECT_EQ(provokedBy(int(32 + 14 * std::cos(a)), int(32 + 14 * std::sin(a))), i + 2) << "fan triangle " << i;
   }
+}
+
+// RasterState::provokingVertex = First through the Device: the fused GL_TRIANGLES path, a strip,
+// a fan and a geometry-free quad all take their first vertex (fan: the first after the hub).
+TEST_F(AssemblyImage, FirstVertexConventionThroughTheDevice) {
+  h.state.raster.provokingVertex = ProvokingVertex::First;
+  draw(Primitive::Triangles, tagged({{2, 2}, {20, 2}, {2, 20}, {30, 30}, {60, 30}, {30, 60}}));
+  EXPECT_EQ(provokedBy(6, 6), 0);
+  EXPECT_EQ(provokedBy(38, 38), 3);
+  h.clear();
+  // Partly outside the viewport, so the clipped path provokes too.
+  draw(Primitive::Triangles, tagged({{-20, 2}, {40, 2}, {10, 40}}));
+  EXPECT_EQ(provokedBy(10, 10), 0);
+  h.clear();
+  std::vector<std::pair<float, float>> zigzag;
+  for (int i = 0; i < 8; ++i) zigzag.push_back({4.0f + 8.0f * float(i), i % 2 ? 28.0f : 4.0f});
+  draw(Primitive::TriangleStrip, tagged(zigzag));
+  for (int i = 0; i < 6; ++i) {
+    const float cx = (zigzag[size_t(i)].first + zigzag[size_t(i) + 1].first + zigzag[size_t(i) + 2].first) / 3.0f;
+    const float cy = (zigzag[size_t(i)].second + zigzag[size_t(i) + 1].second + zigzag[size_t(i) + 2].second) / 3.0f;
+    EXPECT_EQ(provokedBy(int(cx), int(cy)), i) << "strip triangle " << i;
+  }
+  h.clear();
+  std::vector<std::pair<float, float>> fan = {{32, 32}};
+  for (int i = 0; i <= 6; ++i) {
+    const double a = 2 * std::numbers::pi * i / 6;
+    fan.push_back({float(32 + 28 * std::cos(a)), float(32 + 28 * std::sin(a))});
+  }
+  draw(Primitive::TriangleFan, tagged(fan));
+  for (int i = 0; i < 6; ++i) {
+    const double a = 2 * std::numbers::pi * (i + 0.5) / 6;
+    EXPECT_EQ(provokedBy(int(32 + 14 * std::cos(a)), int(32 + 14 * std::sin(a))), i + 1) << "fan triangle " << i;
+  }
+  h.clear();
+  draw(Primitive::Quads, tagged({{2, 2}, {20, 2}, {20, 20}, {2, 20}}));
+  EXPECT_EQ(provokedBy(15, 5), 0);
+  EXPECT_EQ(provokedBy(5, 15), 0);
 }
 
 TEST_F(AssemblyImage, QuadsQuadStripAndPolygon) {
