@@ -692,7 +692,8 @@ struct Device::Impl {
       const int tx = tile % tilesX, ty = tile / tilesX;
       const TileRect rect{tx * kTileSize, ty * kTileSize, std::min(w, (tx + 1) * kTileSize),
                           std::min(h, (ty + 1) * kTileSize)};
-      RasterCounters& counter = counters[size_t(thread)];
+      // Counted on the stack, added to the thread's counters once per tile.
+      RasterCounters counter;
       for (const BinBlock* block = bin.head; block; block = block->next) {
         for (int i = 0; i < block->count; ++i) {
           const TileCommand& cmd = block->commands[i];
@@ -705,6 +706,15 @@ struct Device::Impl {
           }
         }
       }
+      RasterCounters& total = counters[size_t(thread)];
+      total.fragmentsRasterized += counter.fragmentsRasterized;
+      total.fragmentsShaded += counter.fragmentsShaded;
+      total.pixelsWritten += counter.pixelsWritten;
+      total.killedStencil += counter.killedStencil;
+      total.killedDepth += counter.killedDepth;
+      total.killedEarly += counter.killedEarly;
+      total.discarded += counter.discarded;
+      total.killedAlpha += counter.killedAlpha;
     });
     for (RasterCounters& c : counters) {
       stats.fragmentsRasterized += c.fragmentsRasterized;

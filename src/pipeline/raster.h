@@ -15,7 +15,8 @@ struct TileRect {
   int x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
 };
 
-struct RasterCounters {
+// One per back-end thread, each on its own cache lines (threads update theirs per span).
+struct alignas(64) RasterCounters {
   uint64_t fragmentsRasterized = 0;
   uint64_t fragmentsShaded = 0;
   uint64_t pixelsWritten = 0;
