@@ -3,9 +3,11 @@
 // Consumes the varyings the vertex kernel of the same shape writes (FfVaryingLayout) and
 // FfFragmentUniforms (textures, samplers, environment colours, fog); produces color[0].
 // Built by FixedFunctionCache (ff_cache.cpp) once per shape; run by the pipeline via FfFragmentShader.
+#include <algorithm>
 #include <cmath>
 
 #include "gl/ff_program.h"
+#include "texture/sample_blocks.h"
 
 namespace glint::gl {
 
@@ -236,26 +238,37 @@ void FfFragmentKernel::runBlocks(const FfFragmentUniforms& u, const FragmentInpu
 }
 
 // runGeneral's arithmetic for one enabled non-cube, non-shadow unit with a non-COMBINE
-// environment and no colour sum, fog or point-sprite coordinates.
+// environment and no colour sum, fog or point-sprite coordinates, except that RGBA8 bilinear
+// filtering runs at SamplePrecision::Unorm8Weights (within 3/255 of sample(), about llvmpipe's
+// precision; the result goes to an 8-bit framebuffer).
+// A span of blocks at a time: their coordinates, then one sampleBlocks call for all of them
+// (the texture-dependent decisions once per span), then the environment.
 template <FfTexEnvMode kMode>
 void FfFragmentKernel::runSingleUnit(const FfFragmentUniforms& u, const FragmentInput* in, FragmentOutput* out, int count) const {
   const int unit = units_[0];
   const FfUnitUniforms& uu = u.units[unit];
   const FfBaseFormat format = FfBaseFormat(key_.units[unit].baseFormat);
   const Float lodBias(uu.lodBias);
-  for (int i = 0; i < count; ++i) {
-    const Float* v = in[i].varyings;
-    const Vec4v primary = load(v, key_.twoSide && !in[i].frontFacing ? layout_.backColor : layout_.frontColor);
-    const Vec4v tc = load(v, layout_.texCoord[unit]);
-    Vec3v coords;
-    if (simd::all(simd::equal(tc.w, Float(1.0f)))) {
-      coords = tc.xyz();
-    } else {
-      Float invQ = Float(1.0f) / tc.w;
-      coords = Vec3v(tc.x * invQ, tc.y * invQ, tc.z * invQ);
+  constexpr int kSpan = 8;
+  Vec3v coords[kSpan];
+  Vec4v texels[kSpan];
+  for (int first = 0; first < count; first += kSpan) {
+    const int n = std::min(kSpan, count - first);
+    for (int i = 0; i < n; ++i) {
+      const Vec4v tc = load(in[first + i].varyings, layout_.texCoord[unit]);
+      if (simd::all(simd::equal(tc.w, Float(1.0f)))) {
+        coords[i] = tc.xyz();
+      } else {
+        Float invQ = Float(1.0f) / tc.w;
+        coords[i] = Vec3v(tc.x * invQ, tc.y * invQ, tc.z * invQ);
+      }
     }
-    const Vec4v texel = sample(*uu.texture, uu.sampler, coords, lodBias);
-    out[i].color[0] = texEnvOf<kMode>(format, primary, texel, uu.envColor);
+    sampleBlocks(*uu.texture, uu.sampler, coords, lodBias, texels, n, SamplePrecision::Unorm8Weights);
+    for (int i = 0; i < n; ++i) {
+      const FragmentInput& fi = in[first + i];
+      const Vec4v primary = load(fi.varyings, key_.twoSide && !fi.frontFacing ? layout_.backColor : layout_.frontColor);
+      out[first + i].color[0] = texEnvOf<kMode>(format, primary, texels[i], uu.envColor);
+    }
   }
 }
 

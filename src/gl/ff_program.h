@@ -180,6 +180,9 @@ class FfFragmentShader final : public FragmentShader {
  public:
   FfFragmentShader(const FfFragmentKernel* kernel, const FfFragmentUniforms* uniforms) : kernel_(kernel), uniforms_(uniforms) {}
   void run(const FragmentInput& in, FragmentOutput& out) const override { kernel_->run(*uniforms_, in, out); }
+  void runBlocks(const FragmentInput* in, FragmentOutput* out, int count) const override {
+    kernel_->runBlocks(*uniforms_, in, out, count);
+  }
 
  private:
   const FfFragmentKernel* kernel_;

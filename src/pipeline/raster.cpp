@@ -306,7 +306,10 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
   const bool early = draw.earlyFragmentTests;
   const bool alphaTestOn = draw.state.alphaTest.enabled;
   const bool clampDepth = !draw.state.raster.depthClamp;
-  const bool perspective = draw.anyPerspective;
+  // 1/w constant at exactly 1 (every vertex has w = 1: orthographic and 2D drawing) makes the
+  // perspective division w = 1 / 1 = 1 and every v * w = v exactly, so it is skipped.
+  const bool unitW = prim.invW.dx == 0.0f && prim.invW.dy == 0.0f && prim.invW.c0 == 1.0f;
+  const bool perspective = draw.anyPerspective && !unitW;
   const int varyingCount = draw.varyingCount;
   const int planeCount = 2 + varyingCount;  // z, 1/w, varyings
   const int colorOutputs = program.colorOutputCount;
@@ -371,7 +374,27 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
     for (int e = 0; e < 3; ++e) base[e] = prim.edgeC[e] + prim.edgeStepX[e] * bx0 + prim.edgeStepY[e] * by;
     int count = 0;
     for (int c = 0; c < columnCount; ++c, base[0] += blockStepX[0], base[1] += blockStepX[1], base[2] += blockStepX[2]) {
-      if (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0) continue;
+      if (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0) {
+        // Wholly outside an edge. Edge values change by blockStepX per column, so an edge that
+        // does not grow to the right stays failed for the rest of the row, and one that grows
+        // first reaches its block's corner ceil(deficit / step) columns on: jump there (the
+        // columns passed over all fail this same test).
+        int skip = 1;
+        bool restFail = false;
+        for (int e = 0; e < 3; ++e) {
+          const int64_t deficit = -(base[e] + maxOffset[e]);
+          if (deficit <= 0) continue;
+          if (blockStepX[e] <= 0) {
+            restFail = true;
+            break;
+          }
+          skip = int(std::max<int64_t>(skip, std::min<int64_t>((deficit + blockStepX[e] - 1) / blockStepX[e], columnCount)));
+        }
+        if (restFail) break;
+        c += skip - 1;
+        for (int e = 0; e < 3; ++e) base[e] += blockStepX[e] * (skip - 1);
+        continue;
+      }
       Mask mask = columnInside[c] & rowInside;
       if (base[0] + minOffset[0] < 0 || base[1] + minOffset[1] < 0 || base[2] + minOffset[2] < 0) {
         if (narrow) [[likely]] {
@@ -420,7 +443,9 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       const Float invW = col[1] + rowTerms[1];
       const Float w = perspective ? Float(1.0f) / invW : Float(1.0f);
       Float* varyings = scratch.varyings[i];
-      if (allSmooth) {
+      if (!perspective) {
+        for (int v = 0; v < varyingCount; ++v) varyings[v] = col[2 + v] + rowTerms[2 + v];
+      } else if (allSmooth) {
         for (int v = 0; v < varyingCount; ++v) varyings[v] = (col[2 + v] + rowTerms[2 + v]) * w;
       } else {
         for (int v = 0; v < varyingCount; ++v) {
@@ -437,7 +462,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       for (int k = 0; k < colorOutputs; ++k) out.color[k] = Vec4v(Float(0.0f));
     }
     const FragmentShader& shader = *program.fragment;
-    for (int i = 0; i < count; ++i) shader.run(scratch.inputs[i], scratch.outputs[i]);
+    shader.runBlocks(scratch.inputs, scratch.outputs, count);
     counters.fragmentsShaded += laneCount(masks, count);
 
     // Discard, alpha test, late depth/stencil, colour writes.

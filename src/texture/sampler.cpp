@@ -16,6 +16,7 @@
 #include <cstring>
 
 #include "glint/texture.h"
+#include "texture/sample_blocks.h"
 #include "texture/texel_address.h"
 
 namespace glint {
@@ -387,12 +388,39 @@ GLINT_TEXEL_INLINE Vec4v rgba8Linear(const Rgba8Level& L, const Wraps& wraps, Fl
   return {out[0], out[1], out[2], out[3]};
 }
 
+// rgba8Linear at llvmpipe's precision, for sampleBlocks' SamplePrecision::Unorm8Weights: the
+// same texel indices, weights rounded to 7 bits (0..128) and the lerps done on the bytes in
+// integer arithmetic, red/blue and green/alpha two to a 32-bit lane (each 16-bit field holds at
+// most 255 * 128 + 64, so nothing carries between fields or reaches the sign bit), each lerp
+// rounded to 8 bits. Each channel is within 3/255 of rgba8Linear's (weight rounding at most
+// 1/256 of a texel difference per direction, plus the two roundings), under 1/255 on average.
+GLINT_TEXEL_INLINE Vec4v rgba8LinearUnorm8(const Rgba8Level& L, const Wraps& wraps, Float s, Float t) {
+  const texel::LinearIndex i = rgba8LinearIndex(wraps.s, L.pow2W, s, L.w, L.wf);
+  const texel::LinearIndex j = rgba8LinearIndex(wraps.t, L.pow2H, t, L.h, L.hf);
+  const Int row0 = j.i0 * L.w, row1 = j.i1 * L.w;
+  const Int p00 = simd::gather(L.base[0], L.base[1], row0 + i.i0);
+  const Int p10 = simd::gather(L.base[0], L.base[1], row0 + i.i1);
+  const Int p01 = simd::gather(L.base[0], L.base[1], row1 + i.i0);
+  const Int p11 = simd::gather(L.base[0], L.base[1], row1 + i.i1);
+  const Int wx1 = simd::toIntInRange(i.alpha * 128.0f + 0.5f), wx0 = Int(128) - wx1;
+  const Int wy1 = simd::toIntInRange(j.alpha * 128.0f + 0.5f), wy0 = Int(128) - wy1;
+  const Int fields(0x00ff00ff), half(0x00400040);
+  auto lerp = [&](Int a, Int b, Int w0, Int w1) { return ((a * w0 + b * w1 + half) >> 7) & fields; };
+  const Int rb = lerp(lerp(p00 & fields, p10 & fields, wx0, wx1), lerp(p01 & fields, p11 & fields, wx0, wx1), wy0, wy1);
+  const Int ga = lerp(lerp((p00 >> 8) & fields, (p10 >> 8) & fields, wx0, wx1),
+                      lerp((p01 >> 8) & fields, (p11 >> 8) & fields, wx0, wx1), wy0, wy1);
+  const float k = 1.0f / 255.0f;
+  return {simd::toFloat(rb & Int(0xff)) * k, simd::toFloat(ga & Int(0xff)) * k, simd::toFloat(rb >> 16) * k,
+          simd::toFloat(ga >> 16) * k};
+}
+
 // Whether a request may take the RGBA8 2D path with this filter.
 bool takesRgba8Path(const Request& q, bool linear) {
   return q.rgba8 && !texel::usesBorder(q.wraps.s, linear) && !texel::usesBorder(q.wraps.t, linear);
 }
 
 // The RGBA8 path for levels l0 (quad 0) and l1 (quad 1) of one face, at sanitized (s, t).
+template <bool kUnorm8 = false>
 Vec4v sampleRgba8(const Texture& tex, const Wraps& wraps, Float s, Float t, int face, int l0, int l1, bool linear) {
   const Image& a = tex.level(l0, face);
   const Image& b = tex.level(l1, face);
@@ -411,7 +439,9 @@ Vec4v sampleRgba8(const Texture& tex, const Wraps& wraps, Float s, Float t, int 
   L.hf = simd::toFloat(L.h);
   L.pow2W = std::has_single_bit(unsigned(a.width())) && std::has_single_bit(unsigned(b.width()));
   L.pow2H = std::has_single_bit(unsigned(a.height())) && std::has_single_bit(unsigned(b.height()));
-  return linear ? rgba8Linear(L, wraps, s, t) : rgba8Nearest(L, wraps, s, t);
+  if (!linear) return rgba8Nearest(L, wraps, s, t);
+  if constexpr (kUnorm8) return rgba8LinearUnorm8(L, wraps, s, t);
+  return rgba8Linear(L, wraps, s, t);
 }
 Vec4v sampleRgba8(const Request& q, int face, int l0, int l1, bool linear) {
   return sampleRgba8(*q.texture, q.wraps, q.s, q.t, face, l0, l1, linear);
@@ -764,15 +794,17 @@ GLINT_TEXEL_INLINE QuadLevels chooseQuadLevels(const SamplerState& S, int top, f
 }
 
 // Both quads of the block, each with its own levels, under one filter.
+template <bool kUnorm8>
 GLINT_TEXEL_INLINE Vec4v sampleRgba8Quads(const Texture& tex, const Wraps& wraps, Float s, Float t, const QuadLevels& q0,
                        const QuadLevels& q1, bool linear) {
-  Vec4v a = sampleRgba8(tex, wraps, s, t, 0, q0.level0, q1.level0, linear);
+  Vec4v a = sampleRgba8<kUnorm8>(tex, wraps, s, t, 0, q0.level0, q1.level0, linear);
   if (!(q0.frac > 0.0f) && !(q1.frac > 0.0f)) return a;
-  Vec4v b = sampleRgba8(tex, wraps, s, t, 0, q0.level1, q1.level1, linear);
+  Vec4v b = sampleRgba8<kUnorm8>(tex, wraps, s, t, 0, q0.level1, q1.level1, linear);
   const Float f = simd::select(Mask::firstLanes(kLanes / 2), Float(q0.frac), Float(q1.frac));
   return a + (b - a) * f;
 }
 
+template <bool kUnorm8 = false>
 GLINT_TEXEL_INLINE Vec4v sampleRgba8Implicit(const Texture& tex, const SamplerState& S, const Vec3v& coords, Float bias) {
   const Float s = texel::sanitize(coords.x), t = texel::sanitize(coords.y);
   const Wraps wraps{S.wrapS, S.wrapT, S.wrapR};
@@ -796,10 +828,10 @@ GLINT_TEXEL_INLINE Vec4v sampleRgba8Implicit(const Texture& tex, const SamplerSt
   } else {
     quads[0] = quads[1] = chooseQuadLevels(S, S.baseLevel, 0.0f);
   }
-  if (quads[0].linear == quads[1].linear) return sampleRgba8Quads(tex, wraps, s, t, quads[0], quads[1], quads[0].linear);
+  if (quads[0].linear == quads[1].linear) return sampleRgba8Quads<kUnorm8>(tex, wraps, s, t, quads[0], quads[1], quads[0].linear);
   // The quads disagree on the filter (one magnified, one minified): each samples with its own.
-  const Vec4v a = sampleRgba8Quads(tex, wraps, s, t, quads[0], quads[0], quads[0].linear);
-  const Vec4v b = sampleRgba8Quads(tex, wraps, s, t, quads[1], quads[1], quads[1].linear);
+  const Vec4v a = sampleRgba8Quads<kUnorm8>(tex, wraps, s, t, quads[0], quads[0], quads[0].linear);
+  const Vec4v b = sampleRgba8Quads<kUnorm8>(tex, wraps, s, t, quads[1], quads[1], quads[1].linear);
   return select(Mask::firstLanes(kLanes / 2), a, b);
 }
 
@@ -819,6 +851,60 @@ Vec4v sample(const Texture& texture, const SamplerState& sampler, const Vec3v& c
   if (takesRgba8Implicit(texture, sampler, lodBias)) return sampleRgba8Implicit(texture, sampler, coords, lodBias);
   Request q = makeRequest(texture, sampler, coords);
   return sampleImplicit(texture, q, coords, lodBias);
+}
+
+namespace {
+
+template <bool kUnorm8>
+void sampleRgba8Blocks(const Texture& texture, const SamplerState& sampler, const Vec3v* coords, Float lodBias, Vec4v* out,
+                       int count) {
+  if (needsLambda(sampler)) {
+    for (int i = 0; i < count; ++i) out[i] = sampleRgba8Implicit<kUnorm8>(texture, sampler, coords[i], lodBias);
+    return;
+  }
+  // No LOD: sampleRgba8Implicit reads the base level with the magnification filter in both
+  // quads (chooseQuadLevels' `magnified`), so the level is set up once for the span.
+  const Image& image = texture.level(sampler.baseLevel, 0);
+  Rgba8Level L;
+  L.base[0] = L.base[1] = reinterpret_cast<const int32_t*>(image.data());
+  L.w = image.width();
+  L.h = image.height();
+  L.wf = simd::toFloat(L.w);
+  L.hf = simd::toFloat(L.h);
+  L.pow2W = std::has_single_bit(unsigned(image.width()));
+  L.pow2H = std::has_single_bit(unsigned(image.height()));
+  const Wraps wraps{sampler.wrapS, sampler.wrapT, sampler.wrapR};
+  if (sampler.magFilter != Filter::Linear) {
+    for (int i = 0; i < count; ++i)
+      out[i] = rgba8Nearest(L, wraps, texel::sanitize(coords[i].x), texel::sanitize(coords[i].y));
+  } else if constexpr (kUnorm8) {
+    for (int i = 0; i < count; ++i)
+      out[i] = rgba8LinearUnorm8(L, wraps, texel::sanitize(coords[i].x), texel::sanitize(coords[i].y));
+  } else {
+    for (int i = 0; i < count; ++i)
+      out[i] = rgba8Linear(L, wraps, texel::sanitize(coords[i].x), texel::sanitize(coords[i].y));
+  }
+}
+
+}  // namespace
+
+void sampleBlocks(const Texture& texture, const SamplerState& sampler, const Vec3v* coords, simd::Float lodBias,
+                  Vec4v* out, int count, SamplePrecision precision) {
+  if (!texture.isComplete(sampler)) {
+    for (int i = 0; i < count; ++i) out[i] = incompleteColor();
+    return;
+  }
+  if (!takesRgba8Implicit(texture, sampler, lodBias)) {
+    for (int i = 0; i < count; ++i) {
+      Request q = makeRequest(texture, sampler, coords[i]);
+      out[i] = sampleImplicit(texture, q, coords[i], lodBias);
+    }
+    return;
+  }
+  if (precision == SamplePrecision::Unorm8Weights)
+    sampleRgba8Blocks<true>(texture, sampler, coords, lodBias, out, count);
+  else
+    sampleRgba8Blocks<false>(texture, sampler, coords, lodBias, out, count);
 }
 
 Vec4v sampleLod(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lod) {
