@@ -68,7 +68,11 @@ inline constexpr int kMaxCubeTextureLevels = 13;
 inline constexpr int kMaxViewportSize = 16384;
 inline constexpr int kMaxFramebufferSize = 16384;  // OSMESA_MAX_WIDTH / HEIGHT
 inline constexpr int kMaxRenderbufferSize = 8192;
-inline constexpr int kMaxColorAttachmentsExt = 4;
+// Attachment points (GL_COLOR_ATTACHMENT0..7, as Mesa) and the draw buffers rendered at once
+// (ARB_draw_buffers; the core pipeline writes glint::kMaxColorAttachments targets). An attachment
+// beyond the fourth is drawn to by naming it among at most four draw buffers, and read.
+inline constexpr int kMaxColorAttachmentsExt = 8;
+inline constexpr int kMaxDrawBuffersArb = 4;
 
 // ---------------------------------------------------------------------------------------------
 // Vertex attribute slots: the order of VertexAttribute streams in every DrawCall this GL issues
@@ -144,7 +148,7 @@ struct FramebufferObject {
   GLenum readBuffer = GL_COLOR_ATTACHMENT0_EXT;
   glint::Framebuffer framebuffer;  // rebuilt from the attachments when used
   // Draw buffers 1.. of ARB_draw_buffers (drawBuffer is buffer 0); GL_NONE unless glDrawBuffers.
-  std::array<GLenum, kMaxColorAttachmentsExt - 1> moreDrawBuffers{};
+  std::array<GLenum, kMaxDrawBuffersArb - 1> moreDrawBuffers{};
 };
 
 // One display list: the recorded commands in order (each a closure replaying one GL command
@@ -390,7 +394,14 @@ struct ClientArray {
 
 // Client vertex-array state (GL_CLIENT_VERTEX_ARRAY_BIT).
 struct VertexArrayState {
-  ClientArray vertex, normal, color, secondaryColor, fogCoord, index, edgeFlag;
+  ClientArray vertex, normal, color;
+  // Table 6.7: SECONDARY_COLOR_ARRAY_SIZE is initially 3.
+  ClientArray secondaryColor = [] {
+    ClientArray a;
+    a.size = 3;
+    return a;
+  }();
+  ClientArray fogCoord, index, edgeFlag;
   std::array<ClientArray, kMaxTextureUnits> texCoord{};
   int clientActiveTexture = 0;
   std::shared_ptr<BufferObject> arrayBuffer;
@@ -404,7 +415,12 @@ struct ServerAttribs {
   PointState point;
   LineState line;
   PolygonState polygon;
-  std::array<uint32_t, 32> polygonStipple{};  // row i, bit 31 = leftmost (MSB-first as packed by GL)
+  // Row i, bit 31 = leftmost (MSB-first as packed by GL); initially all 1s (table 6.13).
+  std::array<uint32_t, 32> polygonStipple = [] {
+    std::array<uint32_t, 32> rows;
+    rows.fill(0xffffffffu);
+    return rows;
+  }();
   LightingState lighting;
   FogState fog;
   TransformState transform;

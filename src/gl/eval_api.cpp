@@ -59,6 +59,7 @@ void map1(GLenum target, T u1, T u2, GLint stride, GLint order, const T* points)
     if (!beginStateChange(c)) return;
     if (k == 0) return setError(c, GL_INVALID_ENUM);
     if (u1 == u2 || stride < k || order < 1 || order > kMaxEvalOrder) return setError(c, GL_INVALID_VALUE);
+    if (c.s.texture.activeUnit != 0) return setError(c, GL_INVALID_OPERATION);  // GL 1.2.1 section F.2.13
     if (copy.empty()) return;
     if (GLenum e = setMap1(c.eval, target, u1, u2, k, order, copy.data()); e != GL_NO_ERROR) setError(c, e);
   });
@@ -81,6 +82,9 @@ void map2(GLenum target, T u1, T u2, GLint ustride, GLint uorder, T v1, T v2, GL
     if (!beginStateChange(c)) return;
     if (k == 0) return setError(c, GL_INVALID_ENUM);
     if (!valid) return setError(c, GL_INVALID_VALUE);
+    // Maps are not per texture unit: defining one with ACTIVE_TEXTURE != TEXTURE0 is an error (GL
+    // 1.2.1 section F.2.13, kept by Mesa).
+    if (c.s.texture.activeUnit != 0) return setError(c, GL_INVALID_OPERATION);
     if (copy.empty()) return;
     const GLenum e = setMap2(c.eval, target, u1, u2, vorder * k, uorder, v1, v2, k, vorder, copy.data());
     if (e != GL_NO_ERROR) setError(c, e);

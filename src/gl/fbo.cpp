@@ -74,7 +74,8 @@ glint::Framebuffer* framebufferObjectTarget(GlContext& c, GLuint name) {
   glint::Framebuffer& fb = fbo.framebuffer;
   // Draw buffer i is glint colour target i. Fixed function writes one colour, which the pipeline
   // writes to every target (ARB_draw_buffers: the single fragment colour goes to all of them).
-  std::array<glint::Image*, kMaxColorAttachmentsExt> colors{};
+  static_assert(kMaxDrawBuffersArb <= glint::kMaxColorAttachments);
+  std::array<glint::Image*, kMaxDrawBuffersArb> colors{};
   if (fbo.drawBuffer != GL_NONE) colors[0] = attachmentImage(c, fbo.color[fbo.drawBuffer - GL_COLOR_ATTACHMENT0_EXT]);
   for (size_t i = 0; i < fbo.moreDrawBuffers.size(); ++i)
     if (GLenum b = fbo.moreDrawBuffers[i]; b != GL_NONE) colors[i + 1] = attachmentImage(c, fbo.color[b - GL_COLOR_ATTACHMENT0_EXT]);
@@ -82,10 +83,10 @@ glint::Framebuffer* framebufferObjectTarget(GlContext& c, GLuint name) {
   glint::Image* stencil = attachmentImage(c, fbo.stencil);
   // Queued draws refer to this Framebuffer until the flush: execute them before re-pointing it.
   bool changed = fb.depth() != depth || fb.stencil() != stencil;
-  for (int i = 0; i < kMaxColorAttachmentsExt; ++i) changed |= fb.color(i) != colors[size_t(i)];
+  for (int i = 0; i < kMaxDrawBuffersArb; ++i) changed |= fb.color(i) != colors[size_t(i)];
   if (!changed) return &fb;
   flushRendering(c);
-  for (int i = 0; i < kMaxColorAttachmentsExt; ++i) fb.setColor(i, colors[size_t(i)]);
+  for (int i = 0; i < kMaxDrawBuffersArb; ++i) fb.setColor(i, colors[size_t(i)]);
   fb.setDepth(depth);
   fb.setStencil(stencil);
   return &fb;

@@ -55,10 +55,16 @@ bool queryState(GlContext& c, GLenum pname, Values& r) {
   int stencilBits = c.boundFramebuffer ? (fb && fb->stencil() ? 8 : 0) : c.osmesa.stencilBits;
   int unit = s.texture.activeUnit;
   const TextureUnitState& tu = s.texture.unit[unit];
+  // Stencil masks are reported within the stencil bitplanes (all 1s initially = 2^s - 1), as
+  // Mesa does; without stencil bits, as the signed value stored.
+  auto stencilMask = [&](uint32_t m) {
+    return stencilBits > 0 && stencilBits < 32 ? double(m & ((1u << stencilBits) - 1u)) : double(int32_t(m));
+  };
   // Enables answer glGet too (section 6.1.1).
   if (int e = evalIsEnabled(c.eval, pname); e >= 0) return r.put(e), true;
   if (bool* flag = capabilityFlag(c, pname)) return r.put(*flag ? 1 : 0), true;
   if (ClientArray* a = clientArray(c, pname)) return r.put(a->enabled ? 1 : 0), true;
+  if (pname == GL_CURRENT_RASTER_TEXTURE_COORDS) return r.put4(c.pixels.raster.texCoords[size_t(unit)]), true;
   double tmp[16];
   if (int n = getPixelStateValues(c.pixels, pname, tmp)) {
     for (int i = 0; i < n; ++i) r.put(tmp[i]);
@@ -140,19 +146,19 @@ bool queryState(GlContext& c, GLenum pname, Values& r) {
     case GL_ALPHA_TEST_FUNC: r.put(s.colorBuffer.alphaFunc); return true;
     case GL_ALPHA_TEST_REF: r.kind = Kind::Normalized; r.put(s.colorBuffer.alphaRef); return true;
     case GL_STENCIL_FUNC: r.put(s.stencil.face[0].func); return true;
-    case GL_STENCIL_VALUE_MASK: r.put(s.stencil.face[0].valueMask); return true;
+    case GL_STENCIL_VALUE_MASK: r.put(stencilMask(s.stencil.face[0].valueMask)); return true;
     case GL_STENCIL_REF: r.put(s.stencil.face[0].ref); return true;
     case GL_STENCIL_FAIL: r.put(s.stencil.face[0].fail); return true;
     case GL_STENCIL_PASS_DEPTH_FAIL: r.put(s.stencil.face[0].depthFail); return true;
     case GL_STENCIL_PASS_DEPTH_PASS: r.put(s.stencil.face[0].depthPass); return true;
-    case GL_STENCIL_WRITEMASK: r.put(s.stencil.face[0].writeMask); return true;
+    case GL_STENCIL_WRITEMASK: r.put(stencilMask(s.stencil.face[0].writeMask)); return true;
     case GL_STENCIL_BACK_FUNC: r.put(s.stencil.face[1].func); return true;
-    case GL_STENCIL_BACK_VALUE_MASK: r.put(s.stencil.face[1].valueMask); return true;
+    case GL_STENCIL_BACK_VALUE_MASK: r.put(stencilMask(s.stencil.face[1].valueMask)); return true;
     case GL_STENCIL_BACK_REF: r.put(s.stencil.face[1].ref); return true;
     case GL_STENCIL_BACK_FAIL: r.put(s.stencil.face[1].fail); return true;
     case GL_STENCIL_BACK_PASS_DEPTH_FAIL: r.put(s.stencil.face[1].depthFail); return true;
     case GL_STENCIL_BACK_PASS_DEPTH_PASS: r.put(s.stencil.face[1].depthPass); return true;
-    case GL_STENCIL_BACK_WRITEMASK: r.put(s.stencil.face[1].writeMask); return true;
+    case GL_STENCIL_BACK_WRITEMASK: r.put(stencilMask(s.stencil.face[1].writeMask)); return true;
     case GL_ACTIVE_STENCIL_FACE_EXT: r.put(s.stencil.activeFace); return true;
     case GL_DEPTH_FUNC: r.put(s.depth.func); return true;
     case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: r.put(s.colorBuffer.blendSrcRgb); return true;
@@ -170,12 +176,12 @@ bool queryState(GlContext& c, GLenum pname, Values& r) {
     case GL_READ_BUFFER:
       r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->readBuffer : s.readBuffer);
       return true;
-    case GL_MAX_DRAW_BUFFERS_ARB: r.put(kMaxColorAttachmentsExt); return true;
+    case GL_MAX_DRAW_BUFFERS_ARB: r.put(kMaxDrawBuffersArb); return true;
     case GL_DRAW_BUFFER0_ARB: r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->drawBuffer : s.colorBuffer.drawBuffer); return true;
     case GL_DRAW_BUFFER1_ARB: case GL_DRAW_BUFFER2_ARB: case GL_DRAW_BUFFER3_ARB:
       r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->moreDrawBuffers[pname - GL_DRAW_BUFFER1_ARB] : GLenum(GL_NONE));
       return true;
-    case GL_INDEX_WRITEMASK: r.put(s.colorBuffer.indexMask); return true;
+    case GL_INDEX_WRITEMASK: r.put(double(int32_t(s.colorBuffer.indexMask))); return true;
     case GL_COLOR_WRITEMASK: for (bool b : s.colorBuffer.colorMask) r.put(b); return true;
     case GL_DEPTH_WRITEMASK: r.put(s.depth.writeMask); return true;
     case GL_COLOR_CLEAR_VALUE: r.kind = Kind::Normalized; r.put4(s.colorBuffer.clearColor); return true;

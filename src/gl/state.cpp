@@ -126,6 +126,9 @@ void setCapability(GlContext& c, GLenum cap, bool on) {
   bool* flag = capabilityFlag(c, cap);
   if (!flag) return setError(c, GL_INVALID_ENUM);
   *flag = on;
+  // Section 2.14.3: from the moment COLOR_MATERIAL is enabled the selected material properties
+  // track the current colour, so they take it now, not at the next glColor.
+  if (cap == GL_COLOR_MATERIAL && on) setCurrentColor(c, c.s.current.color);
 }
 
 void setClientState(GlContext& c, GLenum array, bool on) {
@@ -550,6 +553,9 @@ GLINT_GL_API void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) {
     rowBytes = (rowBytes + st.alignment - 1) / st.alignment * st.alignment;
     for (int y = 0; y < 32; ++y) {
       GLubyte* row = mask + size_t(y + st.skipRows) * rowBytes;
+      // The bits of partly covered bytes outside the pattern are written as 0, as Mesa does
+      // (section 4.3.2 leaves them unspecified).
+      for (int b = st.skipPixels / 8; b <= (st.skipPixels + 31) / 8; ++b) row[b] = 0;
       for (int x = 0; x < 32; ++x) {
         int bit = x + st.skipPixels;
         GLubyte m = GLubyte(st.lsbFirst ? 1u << (bit % 8) : 0x80u >> (bit % 8));
@@ -633,13 +639,13 @@ GLINT_GL_API void GLAPIENTRY glDrawBuffer(GLenum mode) {
 }
 // ARB_draw_buffers (written against GL 1.5): draw buffer i receives fragment colour i; fixed
 // function has one colour, which goes to every draw buffer. A framebuffer object takes up to
-// kMaxColorAttachmentsExt colour attachments, each at most once; the window has one colour
+// kMaxDrawBuffersArb of its colour attachments, each at most once; the window has one colour
 // buffer (GL_FRONT_LEFT, which GL_BACK_LEFT names too, as for glDrawBuffer). Errors as Mesa:
 // INVALID_VALUE for n out of range, INVALID_ENUM for a value that names no buffer, and
 // INVALID_OPERATION for a buffer the framebuffer does not have or one named twice.
 GLINT_GL_API void GLAPIENTRY glDrawBuffers(GLsizei n, const GLenum* bufs) {
-  std::array<GLenum, kMaxColorAttachmentsExt> list{};
-  const bool sizeOk = n >= 0 && n <= kMaxColorAttachmentsExt;
+  std::array<GLenum, kMaxDrawBuffersArb> list{};
+  const bool sizeOk = n >= 0 && n <= kMaxDrawBuffersArb;
   if (sizeOk && bufs)
     for (GLsizei i = 0; i < n; ++i) list[size_t(i)] = bufs[i];
   listable([=](GlContext& c) {
@@ -855,6 +861,7 @@ GLINT_GL_API void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) {
       return setError(c, GL_INVALID_ENUM);
     c.s.lighting.colorMaterialFace = face;
     c.s.lighting.colorMaterialMode = mode;
+    if (c.s.lighting.colorMaterial) setCurrentColor(c, c.s.current.color);  // the new selection tracks now
   });
 }
 
