@@ -81,7 +81,11 @@ GLINT_GL_API void GLAPIENTRY glPopAttrib(void) {
     if (m & GL_MULTISAMPLE_BIT) s.multisample = o.multisample;
     if (m & GL_LIST_BIT) s.listBase = o.listBase;
     if (m & GL_PIXEL_MODE_BIT) {
+      // The pixel maps belong to no attribute group (table 6.23: attribute "-"); the rest of
+      // the transfer state is GL_PIXEL_MODE_BIT's.
+      auto maps = std::move(c.pixels.transfer.maps);
       c.pixels.transfer = saved.transfer;
+      c.pixels.transfer.maps = std::move(maps);
       c.pixels.zoomX = saved.zoomX;
       c.pixels.zoomY = saved.zoomY;
       s.readBuffer = o.readBuffer;

@@ -382,7 +382,7 @@ static void stateTextureUnits(const char *tag)
 /* glGetTexParameter of the object bound to `target`, glGetTexLevelParameter of its levels. */
 /* With `emptyLevels`, the level queries skip GL_TEXTURE_INTERNAL_FORMAT: of an image never
  * specified it is 1 in GL 1.5 (table 6.17, glint) and GL_RGBA in GL 3 and Mesa. */
-static void stateTexture(const char *tag, GLenum target, const char *targetName, GLenum levelTarget, int levels,
+static __attribute__((unused)) void stateTexture(const char *tag, GLenum target, const char *targetName, GLenum levelTarget, int levels,
                          int emptyLevels)
 {
     static const StatePname params[] = {
