@@ -148,8 +148,15 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
     t->levels[face][level] = info;  // proxies only record what would have been allocated
     return;
   }
-  // Borders are stripped: glint textures have none (border texels are not sampled).
+  // Borders are stripped: glint textures have none (border texels are not sampled). As in Mesa's
+  // gallium state tracker (which strips them too), the level then reads back as the inner image:
+  // GL_TEXTURE_WIDTH/HEIGHT/DEPTH without the border, GL_TEXTURE_BORDER 0, and glTexSubImage
+  // offsets start at 0.
   int iw = w - 2 * border, ih = dims >= 2 ? h - 2 * border : 1, id = dims >= 3 ? d - 2 * border : 1;
+  info.width = iw;
+  info.height = ih;
+  info.depth = id;
+  info.border = 0;
   std::vector<glint::Vec4> texels;
   if (pixels || c.client.arrays.elementArrayBuffer) {
     GLenum err = GL_NO_ERROR;
