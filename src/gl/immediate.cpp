@@ -25,8 +25,10 @@ void normal3(float x, float y, float z) {
 }
 void texCoord4(GLenum unit, float s, float t, float r, float q) {
   listable([=](GlContext& c) {
-    if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + kMaxTextureUnits) return setError(c, GL_INVALID_ENUM);
-    c.s.current.texCoord[unit - GL_TEXTURE0] = {s, t, r, q};
+    // Like Mesa, glMultiTexCoord raises no error (ARB_multitexture lists none for this per-vertex
+    // command) and takes the unit from the low three bits: GL_TEXTURE8 + i sets unit i.
+    static_assert(kMaxTextureUnits == 8 && (GL_TEXTURE0 & 7) == 0);
+    c.s.current.texCoord[unit & 7u] = {s, t, r, q};
   });
 }
 void fogCoord(float f) {
