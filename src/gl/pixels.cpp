@@ -562,8 +562,12 @@ GLINT_GL_API void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xor
       rect->w = width;
       rect->h = height;
       // Section 3.7: the lower left bitmap pixel is at floor(xr - xo), floor(yr - yo); no zoom.
-      rect->xr = std::floor(r.window.x - xorig);
-      rect->yr = std::floor(r.window.y - yorig);
+      // A raster position meant to be an integer (glRasterPos2i under a pixel-exact glOrtho)
+      // arrives as 7.9999995 after the float transforms: like Mesa (and SGI's GL before it),
+      // floor with a 1e-4 allowance so text lands on the intended row.
+      constexpr float kEpsilon = 1e-4f;
+      rect->xr = std::floor(r.window.x - xorig + kEpsilon);
+      rect->yr = std::floor(r.window.y - yorig + kEpsilon);
       rect->groups = bits;
       rect->color = r.color;
       drawPixelRect(c, std::move(rect), r.window.z);
