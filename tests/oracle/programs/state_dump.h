@@ -25,7 +25,8 @@ enum {
      * integer (glint does); Mesa converts them like colours (1.0 -> 2147483647). */
     kMatrix = 1,
     /* Printed to stderr only, not compared: implementation limits where glint and Mesa differ
-     * legitimately, and the imaging subset's colour matrix, which glint implements and Mesa 22
+     * legitimately (or Mesa's own drivers do: GL_SUBPIXEL_BITS is 8 on llvmpipe, 4 on
+     * softpipe; glint's is 8), and the imaging subset's colour matrix, which glint implements and Mesa 22
      * rejects with INVALID_ENUM (both are allowed: the subset is optional, section 3.6.2). */
     kInformational = 2,
 };
@@ -154,7 +155,7 @@ static const StatePname kStatePnames[] = {
 static const StatePname kLimitPnames[] = {
     P(GL_MAX_LIGHTS, 1), PI(GL_MAX_CLIP_PLANES, 1), PI(GL_MAX_COLOR_MATRIX_STACK_DEPTH, 1),
     P(GL_MAX_MODELVIEW_STACK_DEPTH, 1), P(GL_MAX_PROJECTION_STACK_DEPTH, 1),
-    P(GL_MAX_TEXTURE_STACK_DEPTH, 1), P(GL_SUBPIXEL_BITS, 1), PI(GL_MAX_3D_TEXTURE_SIZE, 1),
+    P(GL_MAX_TEXTURE_STACK_DEPTH, 1), PI(GL_SUBPIXEL_BITS, 1), PI(GL_MAX_3D_TEXTURE_SIZE, 1),
     PI(GL_MAX_TEXTURE_SIZE, 1), P(GL_MAX_TEXTURE_LOD_BIAS, 1), PI(GL_MAX_CUBE_MAP_TEXTURE_SIZE, 1),
     P(GL_MAX_PIXEL_MAP_TABLE, 1), P(GL_MAX_NAME_STACK_DEPTH, 1), P(GL_MAX_LIST_NESTING, 1),
     P(GL_MAX_EVAL_ORDER, 1), P(GL_MAX_VIEWPORT_DIMS, 2), P(GL_MAX_ATTRIB_STACK_DEPTH, 1),
