@@ -320,6 +320,31 @@ void drawGroups(GlContext& c, PixelKind kind, std::vector<Vec4> groups, int w, i
 // ---------------------------------------------------------------------------------------------
 // Raster position (section 2.13)
 
+// Section 2.11.4's coordinate generation for one vertex, on the CPU: the enabled coordinates of
+// `current` replaced by their generated values (for the raster position of a unit that does not
+// texture, which the fixed-function program leaves out).
+Vec4 generatedTexCoord(const GlContext& c, const TextureUnitState& tu, const Vec4& object, const Vec4& eye,
+                       Vec4 current) {
+  glint::Vec3 n = (glint::transpose(glint::inverse(c.modelview.top())) * Vec4{c.s.current.normal, 0.0f}).xyz();
+  if (c.s.transform.normalize) n = glint::normalize(n);
+  const glint::Vec3 e = glint::normalize(eye.xyz());
+  const glint::Vec3 refl = e - n * (2.0f * glint::dot(n, e));
+  const float m = 2.0f * std::sqrt(refl.x * refl.x + refl.y * refl.y + (refl.z + 1.0f) * (refl.z + 1.0f));
+  for (int k = 0; k < 4; ++k) {
+    const TexGenCoord& g = tu.gen[size_t(k)];
+    if (!g.enabled) continue;
+    switch (g.mode) {
+      case GL_OBJECT_LINEAR: current[k] = glint::dot(g.objectPlane, object); break;
+      case GL_EYE_LINEAR: current[k] = glint::dot(g.eyePlane, eye); break;
+      case GL_SPHERE_MAP: if (k < 2 && m > 0.0f) current[k] = (k == 0 ? refl.x : refl.y) / m + 0.5f; break;
+      case GL_REFLECTION_MAP: if (k < 3) current[k] = k == 0 ? refl.x : k == 1 ? refl.y : refl.z; break;
+      case GL_NORMAL_MAP: if (k < 3) current[k] = k == 0 ? n.x : k == 1 ? n.y : n.z; break;
+      default: break;
+    }
+  }
+  return current;
+}
+
 // Lit colour and transformed texture coordinate of the current raster position, from the
 // fixed-function vertex shader run on one vertex (so lighting, texgen and the texture matrix
 // apply exactly as for a glVertex).
@@ -356,6 +381,15 @@ void shadeRasterVertex(GlContext& c, const Vec4& object, RasterPosState& r) {
   if (layout.frontSecondary >= 0) r.secondaryColor = read4(layout.frontSecondary);
   for (int u = 0; u < kMaxTextureUnits; ++u)
     if (layout.texCoord[u] >= 0) r.texCoords[size_t(u)] = read4(layout.texCoord[u]);
+  // The program has coordinates only for units that texture; on the others the raster position
+  // still carries generated coordinates (section 2.13: processed as a vertex's are), as on Mesa.
+  const Vec4 eye = c.modelview.top() * object;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    const TextureUnitState& tu = c.s.texture.unit[size_t(u)];
+    if (layout.texCoord[u] >= 0 || !(tu.gen[0].enabled || tu.gen[1].enabled || tu.gen[2].enabled || tu.gen[3].enabled))
+      continue;
+    r.texCoords[size_t(u)] = c.textureMatrix[u].top() * generatedTexCoord(c, tu, object, eye, cur.texCoord[u]);
+  }
   r.texCoord = r.texCoords[0];
 }
 

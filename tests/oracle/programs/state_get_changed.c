@@ -60,8 +60,7 @@ static void changeTextures(void)
 static void changeUnits(void)
 {
     glActiveTexture(GL_TEXTURE1);
-    /* A complete texture on the unit: glint evaluates texgen for the raster position only on
-     * units that texture (README, GL features). */
+    /* A complete texture on this unit; units 3 and 6 generate coordinates without texturing. */
     glBindTexture(GL_TEXTURE_2D, tex[1]);
     glEnable(GL_TEXTURE_2D);
     glEnable(GL_TEXTURE_GEN_S);
@@ -103,10 +102,25 @@ static void changeUnits(void)
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
     glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGBA);
     glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE1);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_R);
     glMatrixMode(GL_TEXTURE);
     glTranslatef(0.5f, 0.0f, 0.0f);
     glMultiTexCoord2f(GL_TEXTURE3, 3.0f, -1.0f);
 
+    glActiveTexture(GL_TEXTURE6);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+    glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    GLfloat qPlane[4] = {0.25f, 0.0f, 1.0f, 2.0f};
+    glTexGenfv(GL_Q, GL_OBJECT_PLANE, qPlane);
+    glEnable(GL_TEXTURE_GEN_R);
+    glEnable(GL_TEXTURE_GEN_Q);
+    glEnable(GL_TEXTURE_GEN_T);
+    glMultiTexCoord4f(GL_TEXTURE6, 0.125f, 0.25f, 0.375f, 1.0f);
     glActiveTexture(GL_TEXTURE7);
     glEnable(GL_TEXTURE_3D);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
