@@ -128,6 +128,12 @@ class FragmentShader {
  public:
   virtual ~FragmentShader() = default;
   virtual void run(const FragmentInput& in, FragmentOutput& out) const = 0;
+  // Shades `count` blocks of one primitive (a span of a tile row) at once; the raster stage calls
+  // this. The default runs them one by one; an interpreted shader (src/glsl) overrides it so each
+  // of its instructions is dispatched once for the whole span instead of once per block.
+  virtual void runBlocks(const FragmentInput* in, FragmentOutput* out, int count) const {
+    for (int i = 0; i < count; ++i) run(in[i], out[i]);
+  }
 };
 
 // One vertex as the geometry shader sees and emits it (scalar: geometry shaders work per primitive).

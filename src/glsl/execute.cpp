@@ -6,6 +6,11 @@
 // values for exactly those lanes). A back edge to a loop header with lanes on it jumps back, so a
 // loop runs until no lane is left in it; lanes that leave wait in the merge block. Writes are
 // masked, so a lane's values stay as its own path left them, whatever other lanes run later.
+//
+// Several 8-lane blocks (a span of fragments) can run at once: every instruction loops over the
+// blocks, so the switch dispatch, operand decoding and loop overhead are paid once per span, and
+// a CFG block's masks are the n blocks' masks. When every lane of every block is active (uniform
+// control flow, the common case) writes store directly, without the mask select.
 #include "glsl/execute.h"
 
 #include <algorithm>
@@ -113,7 +118,14 @@ void invert4(const float* m, float* out) {
 
 int coordinateCount(TextureType t) { return t == TextureType::k1D ? 1 : t == TextureType::k2D ? 2 : 3; }
 
-void runTexture(const TextureOp& t, Float* r, const SlotBinding& b, Float* result) {
+// Register g of block k in a file laid out [register][block] with `stride` blocks per register.
+struct BlockRegs {
+  Float* file;
+  uint32_t stride, block;
+  Float& operator[](Reg g) const { return file[size_t(g) * stride + block]; }
+};
+
+void runTexture(const TextureOp& t, const BlockRegs& r, const SlotBinding& b, Float* result) {
   Vec4v out(Float(0.0f), Float(0.0f), Float(0.0f), Float(1.0f));
   const Texture* tex = b.texture;
   const int n = coordinateCount(t.dim);
@@ -184,285 +196,347 @@ void runTexture(const TextureOp& t, Float* r, const SlotBinding& b, Float* resul
   for (int i = 0; i < t.resultCount && i < 4; ++i) result[i] = out[i];
 }
 
-inline void write(Float* r, Reg d, Float v, Mask m, bool full) { r[d] = full ? v : simd::select(m, v, r[d]); }
-
-void runBlock(const Executable& x, const Block& block, Float* r, const SlotBinding* slots, Mask m, StageSink* sink) {
-  const bool full = simd::all(m);
+// Runs the instructions of `block` for blocks [0, n) of the register file, whose lane masks are
+// m[0..n). Full: every lane of every block is active, so writes need no mask.
+template <bool Full>
+void runBlock(const Executable& x, const Block& block, Float* r, uint32_t stride, uint32_t n, const SlotBinding* slots,
+              const Mask* m, StageSink* sink) {
   const Instr* code = x.code.data();
   for (uint32_t pc = block.begin; pc < block.end; ++pc) {
     const Instr& in = code[pc];
-    Float v;
-    switch (in.op) {
-      case Op::Copy: v = r[in.a]; break;
-      case Op::FAdd: v = r[in.a] + r[in.b]; break;
-      case Op::FSub: v = r[in.a] - r[in.b]; break;
-      case Op::FMul: v = r[in.a] * r[in.b]; break;
-      case Op::FDiv: v = r[in.a] / r[in.b]; break;
-      case Op::FNeg: v = -r[in.a]; break;
-      case Op::FMod: v = r[in.a] - r[in.b] * simd::floor(r[in.a] / r[in.b]); break;
-      case Op::FRem: v = map2(r[in.a], r[in.b], [](float a, float b) { return std::fmod(a, b); }); break;
-      case Op::FFma: v = r[in.a] * r[in.b] + r[in.c]; break;
-      case Op::FMin: v = simd::min(r[in.a], r[in.b]); break;
-      case Op::FMax: v = simd::max(r[in.a], r[in.b]); break;
-      case Op::FClamp: v = simd::min(simd::max(r[in.a], r[in.b]), r[in.c]); break;
-      case Op::FMix: v = r[in.a] * (Float(1.0f) - r[in.c]) + r[in.b] * r[in.c]; break;
-      case Op::Step: v = simd::select(simd::lessThan(r[in.b], r[in.a]), Float(0.0f), Float(1.0f)); break;
-      case Op::SmoothStep: {
-        const Float t = simd::clamp((r[in.c] - r[in.a]) / (r[in.b] - r[in.a]), Float(0.0f), Float(1.0f));
-        v = t * t * (Float(3.0f) - Float(2.0f) * t);
-        break;
+    const size_t ia = size_t(in.a) * stride, ib = size_t(in.b) * stride, ic = size_t(in.c) * stride;
+    auto A = [&](uint32_t k) -> const Float& { return r[ia + k]; };
+    auto B = [&](uint32_t k) -> const Float& { return r[ib + k]; };
+    auto C = [&](uint32_t k) -> const Float& { return r[ic + k]; };
+    // dst = f(k) for every block k; each block's value depends on that block's registers only,
+    // so dst may be a source.
+    auto each = [&](auto f) {
+      Float* d = r + size_t(in.dst) * stride;
+      for (uint32_t k = 0; k < n; ++k) {
+        const Float v = f(k);
+        d[k] = Full ? v : simd::select(m[k], v, d[k]);
       }
-      case Op::FAbs: v = simd::abs(r[in.a]); break;
-      case Op::FSign:
-        v = simd::select(simd::greaterThan(r[in.a], Float(0.0f)), Float(1.0f),
-                         simd::select(simd::lessThan(r[in.a], Float(0.0f)), Float(-1.0f), Float(0.0f)));
+    };
+    switch (in.op) {
+      case Op::Copy: each([&](uint32_t k) { return A(k); }); break;
+      case Op::FAdd: each([&](uint32_t k) { return A(k) + B(k); }); break;
+      case Op::FSub: each([&](uint32_t k) { return A(k) - B(k); }); break;
+      case Op::FMul: each([&](uint32_t k) { return A(k) * B(k); }); break;
+      case Op::FDiv: each([&](uint32_t k) { return A(k) / B(k); }); break;
+      case Op::FNeg: each([&](uint32_t k) { return -A(k); }); break;
+      case Op::FMod: each([&](uint32_t k) { return A(k) - B(k) * simd::floor(A(k) / B(k)); }); break;
+      case Op::FRem: each([&](uint32_t k) { return map2(A(k), B(k), [](float a, float b) { return std::fmod(a, b); }); }); break;
+      case Op::FFma: each([&](uint32_t k) { return A(k) * B(k) + C(k); }); break;
+      case Op::FMin: each([&](uint32_t k) { return simd::min(A(k), B(k)); }); break;
+      case Op::FMax: each([&](uint32_t k) { return simd::max(A(k), B(k)); }); break;
+      case Op::FClamp: each([&](uint32_t k) { return simd::min(simd::max(A(k), B(k)), C(k)); }); break;
+      case Op::FMix: each([&](uint32_t k) { return A(k) * (Float(1.0f) - C(k)) + B(k) * C(k); }); break;
+      case Op::Step: each([&](uint32_t k) { return simd::select(simd::lessThan(B(k), A(k)), Float(0.0f), Float(1.0f)); }); break;
+      case Op::SmoothStep:
+        each([&](uint32_t k) {
+        const Float t = simd::clamp((C(k) - A(k)) / (B(k) - A(k)), Float(0.0f), Float(1.0f));
+        return t * t * (Float(3.0f) - Float(2.0f) * t);});
         break;
-      case Op::Floor: v = simd::floor(r[in.a]); break;
-      case Op::Ceil: v = simd::ceil(r[in.a]); break;
-      case Op::Trunc: v = trunc(r[in.a]); break;
-      case Op::Round: v = simd::map(r[in.a], [](float s) { return std::round(s); }); break;
-      case Op::RoundEven: v = simd::map(r[in.a], [](float s) { return std::nearbyint(s); }); break;
-      case Op::Fract: v = simd::fract(r[in.a]); break;
-      case Op::Sqrt: v = simd::sqrt(r[in.a]); break;
-      case Op::InverseSqrt: v = Float(1.0f) / simd::sqrt(r[in.a]); break;
-      case Op::Exp: v = simd::exp(r[in.a]); break;
-      case Op::Exp2: v = simd::exp2(r[in.a]); break;
-      case Op::Log: v = simd::log2(r[in.a]) * Float(0.69314718f); break;
-      case Op::Log2: v = simd::log2(r[in.a]); break;
-      case Op::Pow: v = simd::pow(r[in.a], r[in.b]); break;
-      case Op::Sin: v = sinOrCos(r[in.a], false); break;
-      case Op::Cos: v = sinOrCos(r[in.a], true); break;
-      case Op::Tan: v = simd::map(r[in.a], [](float s) { return std::tan(s); }); break;
-      case Op::Asin: v = simd::map(r[in.a], [](float s) { return std::asin(s); }); break;
-      case Op::Acos: v = simd::map(r[in.a], [](float s) { return std::acos(s); }); break;
-      case Op::Atan: v = simd::map(r[in.a], [](float s) { return std::atan(s); }); break;
-      case Op::Atan2: v = map2(r[in.a], r[in.b], [](float y, float x) { return std::atan2(y, x); }); break;
-      case Op::Sinh: v = simd::map(r[in.a], [](float s) { return std::sinh(s); }); break;
-      case Op::Cosh: v = simd::map(r[in.a], [](float s) { return std::cosh(s); }); break;
-      case Op::Tanh: v = simd::map(r[in.a], [](float s) { return std::tanh(s); }); break;
-      case Op::Asinh: v = simd::map(r[in.a], [](float s) { return std::asinh(s); }); break;
-      case Op::Acosh: v = simd::map(r[in.a], [](float s) { return std::acosh(s); }); break;
-      case Op::Atanh: v = simd::map(r[in.a], [](float s) { return std::atanh(s); }); break;
-      case Op::IsNan: v = asFloat(simd::isNan(r[in.a])); break;
-      case Op::IsInf: v = asFloat(simd::equal(simd::abs(r[in.a]), Float(INFINITY))); break;
+      case Op::FAbs: each([&](uint32_t k) { return simd::abs(A(k)); }); break;
+      case Op::FSign:
+        each([&](uint32_t k) { return simd::select(simd::greaterThan(A(k), Float(0.0f)), Float(1.0f),
+                         simd::select(simd::lessThan(A(k), Float(0.0f)), Float(-1.0f), Float(0.0f))); });
+        break;
+      case Op::Floor: each([&](uint32_t k) { return simd::floor(A(k)); }); break;
+      case Op::Ceil: each([&](uint32_t k) { return simd::ceil(A(k)); }); break;
+      case Op::Trunc: each([&](uint32_t k) { return trunc(A(k)); }); break;
+      case Op::Round: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::round(s); }); }); break;
+      case Op::RoundEven: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::nearbyint(s); }); }); break;
+      case Op::Fract: each([&](uint32_t k) { return simd::fract(A(k)); }); break;
+      case Op::Sqrt: each([&](uint32_t k) { return simd::sqrt(A(k)); }); break;
+      case Op::InverseSqrt: each([&](uint32_t k) { return Float(1.0f) / simd::sqrt(A(k)); }); break;
+      case Op::Exp: each([&](uint32_t k) { return simd::exp(A(k)); }); break;
+      case Op::Exp2: each([&](uint32_t k) { return simd::exp2(A(k)); }); break;
+      case Op::Log: each([&](uint32_t k) { return simd::log2(A(k)) * Float(0.69314718f); }); break;
+      case Op::Log2: each([&](uint32_t k) { return simd::log2(A(k)); }); break;
+      case Op::Pow: each([&](uint32_t k) { return simd::pow(A(k), B(k)); }); break;
+      case Op::Sin: each([&](uint32_t k) { return sinOrCos(A(k), false); }); break;
+      case Op::Cos: each([&](uint32_t k) { return sinOrCos(A(k), true); }); break;
+      case Op::Tan: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::tan(s); }); }); break;
+      case Op::Asin: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::asin(s); }); }); break;
+      case Op::Acos: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::acos(s); }); }); break;
+      case Op::Atan: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::atan(s); }); }); break;
+      case Op::Atan2: each([&](uint32_t k) { return map2(A(k), B(k), [](float y, float x) { return std::atan2(y, x); }); }); break;
+      case Op::Sinh: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::sinh(s); }); }); break;
+      case Op::Cosh: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::cosh(s); }); }); break;
+      case Op::Tanh: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::tanh(s); }); }); break;
+      case Op::Asinh: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::asinh(s); }); }); break;
+      case Op::Acosh: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::acosh(s); }); }); break;
+      case Op::Atanh: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::atanh(s); }); }); break;
+      case Op::IsNan: each([&](uint32_t k) { return asFloat(simd::isNan(A(k))); }); break;
+      case Op::IsInf: each([&](uint32_t k) { return asFloat(simd::equal(simd::abs(A(k)), Float(INFINITY))); }); break;
 
-      case Op::IAdd: v = asFloat(asInt(r[in.a]) + asInt(r[in.b])); break;
-      case Op::ISub: v = asFloat(asInt(r[in.a]) - asInt(r[in.b])); break;
-      case Op::IMul: v = asFloat(asInt(r[in.a]) * asInt(r[in.b])); break;
+      case Op::IAdd: each([&](uint32_t k) { return asFloat(asInt(A(k)) + asInt(B(k))); }); break;
+      case Op::ISub: each([&](uint32_t k) { return asFloat(asInt(A(k)) - asInt(B(k))); }); break;
+      case Op::IMul: each([&](uint32_t k) { return asFloat(asInt(A(k)) * asInt(B(k))); }); break;
       // Division by zero is undefined in GLSL; it gives 0 here rather than a trap.
       case Op::SDiv:
-        v = asFloat(mapInt2(asInt(r[in.a]), asInt(r[in.b]), [](int32_t a, int32_t b) {
+        each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), asInt(B(k)), [](int32_t a, int32_t b) {
           return b == 0 || (b == -1 && a == INT32_MIN) ? 0 : a / b;
-        }));
+        })); });
         break;
       case Op::UDiv:
-        v = asFloat(mapInt2(asInt(r[in.a]), asInt(r[in.b]),
-                            [](int32_t a, int32_t b) { return b == 0 ? 0 : int32_t(uint32_t(a) / uint32_t(b)); }));
+        each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), asInt(B(k)),
+                            [](int32_t a, int32_t b) { return b == 0 ? 0 : int32_t(uint32_t(a) / uint32_t(b)); })); });
         break;
       case Op::SRem:
-        v = asFloat(mapInt2(asInt(r[in.a]), asInt(r[in.b]), [](int32_t a, int32_t b) { return b == 0 || b == -1 ? 0 : a % b; }));
+        each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), asInt(B(k)), [](int32_t a, int32_t b) { return b == 0 || b == -1 ? 0 : a % b; })); });
         break;
       case Op::SMod:
-        v = asFloat(mapInt2(asInt(r[in.a]), asInt(r[in.b]), [](int32_t a, int32_t b) {
+        each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), asInt(B(k)), [](int32_t a, int32_t b) {
           if (b == 0 || b == -1) return 0;
           const int32_t m = a % b;
           return m != 0 && ((m < 0) != (b < 0)) ? m + b : m;
-        }));
+        })); });
         break;
       case Op::UMod:
-        v = asFloat(mapInt2(asInt(r[in.a]), asInt(r[in.b]),
-                            [](int32_t a, int32_t b) { return b == 0 ? 0 : int32_t(uint32_t(a) % uint32_t(b)); }));
+        each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), asInt(B(k)),
+                            [](int32_t a, int32_t b) { return b == 0 ? 0 : int32_t(uint32_t(a) % uint32_t(b)); })); });
         break;
-      case Op::INeg: v = asFloat(Int(0) - asInt(r[in.a])); break;
-      case Op::SAbs: {
-        const Int a = asInt(r[in.a]);
-        v = asFloat(simd::select(simd::lessThan(a, Int(0)), Int(0) - a, a));
+      case Op::INeg: each([&](uint32_t k) { return asFloat(Int(0) - asInt(A(k))); }); break;
+      case Op::SAbs:
+        each([&](uint32_t k) {
+        const Int a = asInt(A(k));
+        return asFloat(simd::select(simd::lessThan(a, Int(0)), Int(0) - a, a));});
         break;
-      }
-      case Op::SSign: {
-        const Int a = asInt(r[in.a]);
-        v = asFloat(simd::select(simd::greaterThan(a, Int(0)), Int(1), simd::select(simd::lessThan(a, Int(0)), Int(-1), Int(0))));
+      case Op::SSign:
+        each([&](uint32_t k) {
+        const Int a = asInt(A(k));
+        return asFloat(simd::select(simd::greaterThan(a, Int(0)), Int(1), simd::select(simd::lessThan(a, Int(0)), Int(-1), Int(0))));});
         break;
-      }
-      case Op::SMin: v = asFloat(simd::min(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::SMax: v = asFloat(simd::max(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::UMin: {
-        const Int a = asInt(r[in.a]), b = asInt(r[in.b]);
-        v = asFloat(simd::select(unsignedLess(b, a), b, a));
+      case Op::SMin: each([&](uint32_t k) { return asFloat(simd::min(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::SMax: each([&](uint32_t k) { return asFloat(simd::max(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::UMin:
+        each([&](uint32_t k) {
+        const Int a = asInt(A(k)), b = asInt(B(k));
+        return asFloat(simd::select(unsignedLess(b, a), b, a));});
         break;
-      }
-      case Op::UMax: {
-        const Int a = asInt(r[in.a]), b = asInt(r[in.b]);
-        v = asFloat(simd::select(unsignedLess(a, b), b, a));
+      case Op::UMax:
+        each([&](uint32_t k) {
+        const Int a = asInt(A(k)), b = asInt(B(k));
+        return asFloat(simd::select(unsignedLess(a, b), b, a));});
         break;
-      }
-      case Op::SClamp: v = asFloat(simd::min(simd::max(asInt(r[in.a]), asInt(r[in.b])), asInt(r[in.c]))); break;
-      case Op::UClamp: {
-        Int a = asInt(r[in.a]);
-        const Int lo = asInt(r[in.b]), hi = asInt(r[in.c]);
+      case Op::SClamp: each([&](uint32_t k) { return asFloat(simd::min(simd::max(asInt(A(k)), asInt(B(k))), asInt(C(k)))); }); break;
+      case Op::UClamp:
+        each([&](uint32_t k) {
+        Int a = asInt(A(k));
+        const Int lo = asInt(B(k)), hi = asInt(C(k));
         a = simd::select(unsignedLess(a, lo), lo, a);
-        v = asFloat(simd::select(unsignedLess(hi, a), hi, a));
+        return asFloat(simd::select(unsignedLess(hi, a), hi, a));});
         break;
-      }
-      case Op::And: v = asFloat(asInt(r[in.a]) & asInt(r[in.b])); break;
-      case Op::Or: v = asFloat(asInt(r[in.a]) | asInt(r[in.b])); break;
-      case Op::Xor: v = asFloat(asInt(r[in.a]) ^ asInt(r[in.b])); break;
-      case Op::Not: v = asFloat(~asInt(r[in.a])); break;
+      case Op::And: each([&](uint32_t k) { return asFloat(asInt(A(k)) & asInt(B(k))); }); break;
+      case Op::Or: each([&](uint32_t k) { return asFloat(asInt(A(k)) | asInt(B(k))); }); break;
+      case Op::Xor: each([&](uint32_t k) { return asFloat(asInt(A(k)) ^ asInt(B(k))); }); break;
+      case Op::Not: each([&](uint32_t k) { return asFloat(~asInt(A(k))); }); break;
       case Op::Shl:
-        v = asFloat(mapInt2(asInt(r[in.a]), asInt(r[in.b]), [](int32_t a, int32_t s) { return int32_t(uint32_t(a) << (s & 31)); }));
+        each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), asInt(B(k)), [](int32_t a, int32_t s) { return int32_t(uint32_t(a) << (s & 31)); })); });
         break;
-      case Op::ShrA: v = asFloat(mapInt2(asInt(r[in.a]), asInt(r[in.b]), [](int32_t a, int32_t s) { return a >> (s & 31); })); break;
+      case Op::ShrA: each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), asInt(B(k)), [](int32_t a, int32_t s) { return a >> (s & 31); })); }); break;
       case Op::ShrL:
-        v = asFloat(mapInt2(asInt(r[in.a]), asInt(r[in.b]), [](int32_t a, int32_t s) { return int32_t(uint32_t(a) >> (s & 31)); }));
+        each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), asInt(B(k)), [](int32_t a, int32_t s) { return int32_t(uint32_t(a) >> (s & 31)); })); });
         break;
       case Op::BitCount:
-        v = asFloat(mapInt2(asInt(r[in.a]), Int(0), [](int32_t a, int32_t) { return int32_t(std::popcount(uint32_t(a))); }));
+        each([&](uint32_t k) { return asFloat(mapInt2(asInt(A(k)), Int(0), [](int32_t a, int32_t) { return int32_t(std::popcount(uint32_t(a))); })); });
         break;
 
-      case Op::FEq: v = asFloat(simd::equal(r[in.a], r[in.b])); break;
-      case Op::FNe: v = asFloat(simd::notEqual(r[in.a], r[in.b]) & ~simd::isNan(r[in.a]) & ~simd::isNan(r[in.b])); break;
-      case Op::FUnordNe: v = asFloat(simd::notEqual(r[in.a], r[in.b])); break;
-      case Op::FLt: v = asFloat(simd::lessThan(r[in.a], r[in.b])); break;
-      case Op::FLe: v = asFloat(simd::lessEqual(r[in.a], r[in.b])); break;
-      case Op::FGt: v = asFloat(simd::greaterThan(r[in.a], r[in.b])); break;
-      case Op::FGe: v = asFloat(simd::greaterEqual(r[in.a], r[in.b])); break;
-      case Op::IEq: v = asFloat(simd::equal(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::INe: v = asFloat(simd::notEqual(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::SLt: v = asFloat(simd::lessThan(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::SLe: v = asFloat(simd::lessEqual(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::SGt: v = asFloat(simd::greaterThan(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::SGe: v = asFloat(simd::greaterEqual(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::ULt: v = asFloat(unsignedLess(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::ULe: v = asFloat(~unsignedLess(asInt(r[in.b]), asInt(r[in.a]))); break;
-      case Op::UGt: v = asFloat(unsignedLess(asInt(r[in.b]), asInt(r[in.a]))); break;
-      case Op::UGe: v = asFloat(~unsignedLess(asInt(r[in.a]), asInt(r[in.b]))); break;
-      case Op::Select: v = simd::select(Mask(asInt(r[in.a])), r[in.b], r[in.c]); break;
+      case Op::FEq: each([&](uint32_t k) { return asFloat(simd::equal(A(k), B(k))); }); break;
+      case Op::FNe: each([&](uint32_t k) { return asFloat(simd::notEqual(A(k), B(k)) & ~simd::isNan(A(k)) & ~simd::isNan(B(k))); }); break;
+      case Op::FUnordNe: each([&](uint32_t k) { return asFloat(simd::notEqual(A(k), B(k))); }); break;
+      case Op::FLt: each([&](uint32_t k) { return asFloat(simd::lessThan(A(k), B(k))); }); break;
+      case Op::FLe: each([&](uint32_t k) { return asFloat(simd::lessEqual(A(k), B(k))); }); break;
+      case Op::FGt: each([&](uint32_t k) { return asFloat(simd::greaterThan(A(k), B(k))); }); break;
+      case Op::FGe: each([&](uint32_t k) { return asFloat(simd::greaterEqual(A(k), B(k))); }); break;
+      case Op::IEq: each([&](uint32_t k) { return asFloat(simd::equal(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::INe: each([&](uint32_t k) { return asFloat(simd::notEqual(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::SLt: each([&](uint32_t k) { return asFloat(simd::lessThan(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::SLe: each([&](uint32_t k) { return asFloat(simd::lessEqual(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::SGt: each([&](uint32_t k) { return asFloat(simd::greaterThan(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::SGe: each([&](uint32_t k) { return asFloat(simd::greaterEqual(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::ULt: each([&](uint32_t k) { return asFloat(unsignedLess(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::ULe: each([&](uint32_t k) { return asFloat(~unsignedLess(asInt(B(k)), asInt(A(k)))); }); break;
+      case Op::UGt: each([&](uint32_t k) { return asFloat(unsignedLess(asInt(B(k)), asInt(A(k)))); }); break;
+      case Op::UGe: each([&](uint32_t k) { return asFloat(~unsignedLess(asInt(A(k)), asInt(B(k)))); }); break;
+      case Op::Select: each([&](uint32_t k) { return simd::select(Mask(asInt(A(k))), B(k), C(k)); }); break;
 
-      case Op::FToS: v = asFloat(simd::toInt(r[in.a])); break;
-      case Op::FToU: {
+      case Op::FToS: each([&](uint32_t k) { return asFloat(simd::toInt(A(k))); }); break;
+      case Op::FToU:
+        each([&](uint32_t k) {
         Int o;
         for (int i = 0; i < simd::kLanes; ++i) {
-          const double d = std::clamp(double(r[in.a][i]), 0.0, 4294967295.0);
+          const double d = std::clamp(double(A(k)[i]), 0.0, 4294967295.0);
           o.set(i, int32_t(uint32_t(std::isnan(d) ? 0.0 : d)));
         }
-        v = asFloat(o);
+        return asFloat(o);});
         break;
-      }
-      case Op::SToF: v = simd::toFloat(asInt(r[in.a])); break;
-      case Op::UToF: {
-        const Int a = asInt(r[in.a]);
-        for (int i = 0; i < simd::kLanes; ++i) v.set(i, float(uint32_t(a[i])));
+      case Op::SToF: each([&](uint32_t k) { return simd::toFloat(asInt(A(k))); }); break;
+      case Op::UToF:
+        each([&](uint32_t k) {
+          const Int a = asInt(A(k));
+          Float v;
+          for (int i = 0; i < simd::kLanes; ++i) v.set(i, float(uint32_t(a[i])));
+          return v;
+        });
         break;
-      }
 
-      case Op::DPdx: v = simd::dFdx(r[in.a]); break;
-      case Op::DPdy: v = simd::dFdy(r[in.a]); break;
-      case Op::DPdxFine: v = fineDx(r[in.a]); break;
-      case Op::DPdyFine: v = fineDy(r[in.a]); break;
-      case Op::Fwidth: v = simd::abs(simd::dFdx(r[in.a])) + simd::abs(simd::dFdy(r[in.a])); break;
-      case Op::FwidthFine: v = simd::abs(fineDx(r[in.a])) + simd::abs(fineDy(r[in.a])); break;
+      case Op::DPdx: each([&](uint32_t k) { return simd::dFdx(A(k)); }); break;
+      case Op::DPdy: each([&](uint32_t k) { return simd::dFdy(A(k)); }); break;
+      case Op::DPdxFine: each([&](uint32_t k) { return fineDx(A(k)); }); break;
+      case Op::DPdyFine: each([&](uint32_t k) { return fineDy(A(k)); }); break;
+      case Op::Fwidth: each([&](uint32_t k) { return simd::abs(simd::dFdx(A(k))) + simd::abs(simd::dFdy(A(k))); }); break;
+      case Op::FwidthFine: each([&](uint32_t k) { return simd::abs(fineDx(A(k))) + simd::abs(fineDy(A(k))); }); break;
 
-      case Op::Gather: {
-        const Int offset = simd::max(simd::min(asInt(r[in.a]), Int(int32_t(in.c) - 1)), Int(0));
-        for (int i = 0; i < simd::kLanes; ++i) v.set(i, r[in.b + uint32_t(offset[i])][i]);
+      case Op::Gather:
+        each([&](uint32_t k) {
+          const Int offset = simd::max(simd::min(asInt(A(k)), Int(int32_t(in.c) - 1)), Int(0));
+          // A uniform index (a loop counter, the usual case) reads one whole register.
+          const int32_t first = offset[0];
+          if (simd::all(simd::equal(offset, Int(first)))) return r[size_t(in.b + uint32_t(first)) * stride + k];
+          Float v;
+          for (int i = 0; i < simd::kLanes; ++i) v.set(i, r[size_t(in.b + uint32_t(offset[i])) * stride + k][i]);
+          return v;
+        });
         break;
-      }
-      case Op::Scatter: {
-        const Int offset = simd::max(simd::min(asInt(r[in.a]), Int(int32_t(in.c) - 1)), Int(0));
-        const Float value = r[in.dst];
-        for (int i = 0; i < simd::kLanes; ++i)
-          if (m[i]) r[in.b + uint32_t(offset[i])].set(i, value[i]);
-        continue;
-      }
+      case Op::Scatter:
+        for (uint32_t k = 0; k < n; ++k) {
+          const Int offset = simd::max(simd::min(asInt(A(k)), Int(int32_t(in.c) - 1)), Int(0));
+          const Float value = r[size_t(in.dst) * stride + k];
+          for (int i = 0; i < simd::kLanes; ++i)
+            if (Full || m[k][i]) r[size_t(in.b + uint32_t(offset[i])) * stride + k].set(i, value[i]);
+        }
+        break;
       case Op::Texture: {
         const TextureOp& t = x.textureOps[in.b];
-        Float result[4];
-        runTexture(t, r, slots[t.slot], result);
-        for (int i = 0; i < t.resultCount && i < 4; ++i) write(r, t.result[i], result[i], m, full);
-        continue;
+        for (uint32_t k = 0; k < n; ++k) {
+          // A block with no active lane keeps its registers; skip its (costly) lookups.
+          if (!Full && simd::none(m[k])) continue;
+          const BlockRegs regs{r, stride, k};
+          Float result[4];
+          runTexture(t, regs, slots[t.slot], result);
+          for (int i = 0; i < t.resultCount && i < 4; ++i)
+            regs[t.result[i]] = Full ? result[i] : simd::select(m[k], result[i], regs[t.result[i]]);
+        }
+        break;
       }
       case Op::Inverse4: {
         const Reg* list = x.lists.data() + in.a;
-        Float out[16];
-        for (int lane = 0; lane < simd::kLanes; ++lane) {
-          float src[16], dst[16];
-          for (int k = 0; k < 16; ++k) src[k] = r[list[k]][lane];
-          invert4(src, dst);
-          for (int k = 0; k < 16; ++k) out[k].set(lane, dst[k]);
+        for (uint32_t k = 0; k < n; ++k) {
+          const BlockRegs regs{r, stride, k};
+          Float out[16];
+          for (int lane = 0; lane < simd::kLanes; ++lane) {
+            float src[16], dst[16];
+            for (int e = 0; e < 16; ++e) src[e] = regs[list[e]][lane];
+            invert4(src, dst);
+            for (int e = 0; e < 16; ++e) out[e].set(lane, dst[e]);
+          }
+          for (int e = 0; e < 16; ++e) regs[list[16 + e]] = Full ? out[e] : simd::select(m[k], out[e], regs[list[16 + e]]);
         }
-        for (int k = 0; k < 16; ++k) write(r, list[16 + k], out[k], m, full);
-        continue;
+        break;
       }
+      // The geometry and tessellation control stages run one block (n == 1).
       case Op::EmitVertex:
-        if (sink) sink->emitVertex(r, m);
-        continue;
+        if (sink) sink->emitVertex(r, m[0]);
+        break;
       case Op::EndPrimitive:
-        if (sink) sink->endPrimitive(m);
-        continue;
+        if (sink) sink->endPrimitive(m[0]);
+        break;
       case Op::Barrier:
         if (sink) sink->barrier(r);
-        continue;
+        break;
     }
-    write(r, in.dst, v, m, full);
   }
-}
-
-void takeEdge(const Executable& x, const Edge& e, Float* r, Mask lanes, std::vector<Mask>& pending) {
-  const bool full = simd::all(lanes);
-  for (uint32_t k = e.copyBegin; k < e.copyEnd; ++k) {
-    const EdgeCopy& c = x.edgeCopies[k];
-    write(r, c.dst, r[c.src], lanes, full);
-  }
-  pending[e.target] |= lanes;
 }
 
 }  // namespace
 
-Mask execute(const Executable& x, Float* r, const SlotBinding* slots, Mask initial, StageSink* sink) {
+void execute(const Executable& x, Float* r, uint32_t stride, uint32_t n, const SlotBinding* slots, const Mask* initial,
+             Mask* killed, StageSink* sink) {
+  // pending[i * n + k]: the lanes of block k waiting to run CFG block i.
   thread_local std::vector<Mask> pending;
-  pending.assign(x.blocks.size(), Mask::none());
-  pending[0] = initial;
-  Mask killed = Mask::none();
+  pending.assign(x.blocks.size() * n, Mask::none());
+  for (uint32_t k = 0; k < n; ++k) {
+    pending[k] = initial[k];
+    killed[k] = Mask::none();
+  }
+  Mask m[kMaxBlocks], lanes[kMaxBlocks];
   size_t i = 0;
   while (i < x.blocks.size()) {
-    const Mask m = pending[i];
-    if (simd::none(m)) {
+    Mask* p = pending.data() + i * n;
+    bool any = false, full = true;
+    for (uint32_t k = 0; k < n; ++k) {
+      m[k] = p[k];
+      p[k] = Mask::none();
+      any = any || simd::any(m[k]);
+      full = full && simd::all(m[k]);
+    }
+    if (!any) {
       ++i;
       continue;
     }
-    pending[i] = Mask::none();
     const Block& b = x.blocks[i];
-    runBlock(x, b, r, slots, m, sink);
+    if (full) runBlock<true>(x, b, r, stride, n, slots, m, sink);
+    else runBlock<false>(x, b, r, stride, n, slots, m, sink);
     size_t next = i + 1;
-    auto follow = [&](const Edge& e, Mask lanes) {
-      if (simd::none(lanes)) return;
-      takeEdge(x, e, r, lanes, pending);
+    // Sends lanes[0..n) along e: phi copies for exactly those lanes, then into the target's masks.
+    auto follow = [&](const Edge& e) {
+      bool taken = false, all = true;
+      for (uint32_t k = 0; k < n; ++k) {
+        taken = taken || simd::any(lanes[k]);
+        all = all && simd::all(lanes[k]);
+      }
+      if (!taken) return;
+      for (uint32_t c = e.copyBegin; c < e.copyEnd; ++c) {
+        const EdgeCopy& copy = x.edgeCopies[c];
+        Float* d = r + size_t(copy.dst) * stride;
+        const Float* s = r + size_t(copy.src) * stride;
+        for (uint32_t k = 0; k < n; ++k) d[k] = all ? s[k] : simd::select(lanes[k], s[k], d[k]);
+      }
+      Mask* target = pending.data() + size_t(e.target) * n;
+      for (uint32_t k = 0; k < n; ++k) target[k] |= lanes[k];
       if (e.target <= i) next = std::min<size_t>(next, e.target);
     };
     switch (b.terminator) {
-      case Terminator::Branch: follow(b.edges[0], m); break;
+      case Terminator::Branch:
+        std::copy(m, m + n, lanes);
+        follow(b.edges[0]);
+        break;
       case Terminator::CondBranch: {
-        const Mask c(asInt(r[b.condition]));
-        follow(b.edges[0], m & c);
-        follow(b.edges[1], m & ~c);
+        const Float* c = r + size_t(b.condition) * stride;
+        for (uint32_t k = 0; k < n; ++k) lanes[k] = m[k] & Mask(asInt(c[k]));
+        follow(b.edges[0]);
+        for (uint32_t k = 0; k < n; ++k) lanes[k] = m[k] & ~Mask(asInt(c[k]));
+        follow(b.edges[1]);
         break;
       }
       case Terminator::Switch: {
-        const Int selector = asInt(r[b.condition]);
-        Mask rest = m;
-        for (size_t k = 1; k < b.edges.size(); ++k) {
-          const Mask hit = rest & simd::equal(selector, Int(b.edges[k].caseValue));
-          follow(b.edges[k], hit);
-          rest = rest & ~hit;
+        const Float* selector = r + size_t(b.condition) * stride;
+        for (size_t e = 1; e < b.edges.size(); ++e) {
+          for (uint32_t k = 0; k < n; ++k) {
+            lanes[k] = m[k] & simd::equal(asInt(selector[k]), Int(b.edges[e].caseValue));
+            m[k] = m[k] & ~lanes[k];
+          }
+          follow(b.edges[e]);
         }
-        follow(b.edges[0], rest);
+        std::copy(m, m + n, lanes);
+        follow(b.edges[0]);
         break;
       }
-      case Terminator::Kill: killed |= m; break;
+      case Terminator::Kill:
+        for (uint32_t k = 0; k < n; ++k) killed[k] |= m[k];
+        break;
       case Terminator::Return: case Terminator::Unreachable: break;
     }
     i = next;
   }
+}
+
+Mask execute(const Executable& x, Float* r, const SlotBinding* slots, Mask initial, StageSink* sink) {
+  Mask killed;
+  execute(x, r, 1, 1, slots, &initial, &killed, sink);
   return killed;
 }
 

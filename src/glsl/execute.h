@@ -1,6 +1,6 @@
-// Runs an Executable on one block of 8 lanes: one instruction over all lanes at a time, with an
-// execution mask per basic block for divergent control flow. Called by program.cpp's shader
-// adapters after they have loaded inputs into the register file.
+// Runs an Executable on one or several blocks of 8 lanes: one instruction over all lanes of all
+// blocks at a time, with an execution mask per basic block for divergent control flow. Called by
+// program.cpp's shader adapters after they have loaded inputs into the register file.
 #pragma once
 
 #include "glint/simd.h"
@@ -31,5 +31,16 @@ class StageSink {
 // lanes in `initial`. Returns the lanes that executed a discard.
 simd::Mask execute(const Executable& x, simd::Float* regs, const SlotBinding* slots, simd::Mask initial,
                    StageSink* sink = nullptr);
+
+// The most blocks one execute() call runs at once.
+inline constexpr uint32_t kMaxBlocks = 16;
+
+// Executes `x` on n <= kMaxBlocks blocks at once, each instruction over all of them before the
+// next (one dispatch per instruction per call, not per block). The register file is laid out
+// [register][block]: register g of block k is regs[g * stride + k], k < n <= stride. Block k
+// starts with the lanes initial[k]; killed[k] receives the lanes of block k that executed a
+// discard. A StageSink needs n == 1.
+void execute(const Executable& x, simd::Float* regs, uint32_t stride, uint32_t n, const SlotBinding* slots,
+             const simd::Mask* initial, simd::Mask* killed, StageSink* sink = nullptr);
 
 }  // namespace glint::glsl

@@ -56,31 +56,36 @@ struct StageState {
 };
 
 // A register file per thread and stage, refreshed when the stage's uniforms change.
+// It holds `stride` blocks laid out [register][block] (see execute.h): 1 for the per-vertex and
+// per-primitive stages, kMaxBlocks for fragments, which run a span of blocks at once.
 struct ThreadRegisters {
   uint64_t serial = 0, version = 0;
+  uint32_t stride = 1;
   std::vector<Float> regs;
 };
 
-Float* registersFor(const StageState& s) {
+Float* registersFor(const StageState& s, uint32_t stride = 1) {
   thread_local std::vector<ThreadRegisters> files;
   ThreadRegisters* file = nullptr;
   for (ThreadRegisters& f : files)
-    if (f.serial == s.serial) file = &f;
+    if (f.serial == s.serial && f.stride == stride) file = &f;
   if (!file) {
     if (files.size() >= 16) files.erase(files.begin());
-    files.push_back(ThreadRegisters{s.serial, 0, {}});
+    files.push_back(ThreadRegisters{s.serial, 0, stride, {}});
     file = &files.back();
   }
   if (file->version != s.version) {
-    file->regs.assign(std::max<uint32_t>(s.exe.registerCount, 1), Float(0.0f));
-    for (auto [reg, bits] : s.exe.constants) file->regs[reg] = simd::bitcastToFloat(Int(int32_t(bits)));
+    file->regs.assign(size_t(std::max<uint32_t>(s.exe.registerCount, 1)) * stride, Float(0.0f));
+    Float* r = file->regs.data();
+    for (auto [reg, bits] : s.exe.constants)
+      std::fill_n(r + size_t(reg) * stride, stride, simd::bitcastToFloat(Int(int32_t(bits))));
     for (size_t k = 0; k < s.exe.uniformValues.size(); ++k)
-      file->regs[s.exe.uniformBase + k] = simd::bitcastToFloat(Int(int32_t(s.exe.uniformValues[k])));
+      std::fill_n(r + (s.exe.uniformBase + k) * stride, stride, simd::bitcastToFloat(Int(int32_t(s.exe.uniformValues[k]))));
     file->version = s.version;
   }
   Float* r = file->regs.data();
-  for (auto [begin, end] : s.exe.clearRanges) std::fill(r + begin, r + end, Float(0.0f));
-  for (const EdgeCopy& c : s.exe.initCopies) r[c.dst] = r[c.src];
+  for (auto [begin, end] : s.exe.clearRanges) std::fill(r + size_t(begin) * stride, r + size_t(end) * stride, Float(0.0f));
+  for (const EdgeCopy& c : s.exe.initCopies) std::copy_n(r + size_t(c.src) * stride, stride, r + size_t(c.dst) * stride);
   return r;
 }
 
@@ -150,26 +155,43 @@ class GlslFragmentShader final : public FragmentShader {
     helper_ = findBuiltin(s.exe.inputs, Builtin::HelperInvocation);
     depth_ = findBuiltin(s.exe.outputs, Builtin::FragDepth);
   }
-  void run(const FragmentInput& in, FragmentOutput& out) const override {
-    Float* r = registersFor(s_);
-    for (const Link& l : s_.inputs) r[l.reg] = toRegister(in.varyings[l.slot], l.kind);
-    if (fragCoord_)
-      for (int i = 0; i < 4; ++i) r[fragCoord_->base + i] = in.fragCoord[i];
-    if (frontFacing_) r[frontFacing_->base] = simd::bitcastToFloat(Int(in.frontFacing ? -1 : 0));
-    if (pointCoord_) {
-      r[pointCoord_->base] = in.pointCoord.x;
-      r[pointCoord_->base + 1] = in.pointCoord.y;
-    }
-    if (primitiveId_) r[primitiveId_->base] = simd::bitcastToFloat(Int(int32_t(in.primitiveId)));
-    if (helper_) r[helper_->base] = simd::bitcastToFloat((~in.coverage).bits);
-    // Helper lanes run too, so derivatives see whole quads.
-    const simd::Mask killed = execute(s_.exe, r, s_.slots.data(), simd::Mask::all());
-    for (const Link& l : s_.outputs) out.color[l.slot / 4][l.slot % 4] = fromRegister(r[l.reg], l.kind);
-    if (depth_) out.depth = r[depth_->base];
-    if (s_.exe.usesDiscard) out.discard(killed);
+  void run(const FragmentInput& in, FragmentOutput& out) const override { runBlocks(&in, &out, 1); }
+
+  // A span of blocks goes through the interpreter together, kMaxBlocks at a time.
+  void runBlocks(const FragmentInput* in, FragmentOutput* out, int count) const override {
+    for (int first = 0; first < count; first += int(kMaxBlocks))
+      runSpan(in + first, out + first, uint32_t(std::min(count - first, int(kMaxBlocks))));
   }
 
  private:
+  void runSpan(const FragmentInput* in, FragmentOutput* out, uint32_t n) const {
+    constexpr uint32_t kStride = kMaxBlocks;
+    Float* r = registersFor(s_, kStride);
+    auto at = [&](Reg g, uint32_t k) -> Float& { return r[size_t(g) * kStride + k]; };
+    for (uint32_t k = 0; k < n; ++k) {
+      const FragmentInput& f = in[k];
+      for (const Link& l : s_.inputs) at(l.reg, k) = toRegister(f.varyings[l.slot], l.kind);
+      if (fragCoord_)
+        for (int i = 0; i < 4; ++i) at(fragCoord_->base + i, k) = f.fragCoord[i];
+      if (frontFacing_) at(frontFacing_->base, k) = simd::bitcastToFloat(Int(f.frontFacing ? -1 : 0));
+      if (pointCoord_) {
+        at(pointCoord_->base, k) = f.pointCoord.x;
+        at(pointCoord_->base + 1, k) = f.pointCoord.y;
+      }
+      if (primitiveId_) at(primitiveId_->base, k) = simd::bitcastToFloat(Int(int32_t(f.primitiveId)));
+      if (helper_) at(helper_->base, k) = simd::bitcastToFloat((~f.coverage).bits);
+    }
+    // Helper lanes run too, so derivatives see whole quads.
+    simd::Mask initial[kMaxBlocks], killed[kMaxBlocks];
+    std::fill_n(initial, n, simd::Mask::all());
+    execute(s_.exe, r, kStride, n, s_.slots.data(), initial, killed);
+    for (uint32_t k = 0; k < n; ++k) {
+      for (const Link& l : s_.outputs) out[k].color[l.slot / 4][l.slot % 4] = fromRegister(at(l.reg, k), l.kind);
+      if (depth_) out[k].depth = at(depth_->base, k);
+      if (s_.exe.usesDiscard) out[k].discard(killed[k]);
+    }
+  }
+
   const StageState& s_;
   const InterfaceVar *fragCoord_, *frontFacing_, *pointCoord_, *primitiveId_, *helper_, *depth_;
 };

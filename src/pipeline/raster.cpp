@@ -437,7 +437,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       for (int k = 0; k < colorOutputs; ++k) out.color[k] = Vec4v(Float(0.0f));
     }
     const FragmentShader& shader = *program.fragment;
-    for (int i = 0; i < count; ++i) shader.run(scratch.inputs[i], scratch.outputs[i]);
+    shader.runBlocks(scratch.inputs, scratch.outputs, count);
     counters.fragmentsShaded += laneCount(masks, count);
 
     // Discard, alpha test, late depth/stencil, colour writes.
