@@ -42,6 +42,10 @@ enum class Op : uint8_t {
   // ops with operand lists in Executable::lists (a = first list index)
   Texture,   // b = index into Executable::textureOps
   Inverse4,  // list: 16 source regs, 16 destination regs (column-major)
+  // dst = dot(list[0..b), list[b..2b)) for b >= 2 components, computed as FMul then FFma in
+  // component order (so it rounds exactly like that sequence): dot, length, normalize and every
+  // matrix product row. One instruction instead of b, with no intermediate registers.
+  Dot,
   // geometry and tessellation control stages: handed to execute()'s StageSink
   EmitVertex, EndPrimitive, Barrier,
 };

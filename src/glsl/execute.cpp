@@ -210,7 +210,9 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t stride
     auto C = [&](uint32_t k) -> const Float& { return r[ic + k]; };
     // dst = f(k) for every block k; each block's value depends on that block's registers only,
     // so dst may be a source.
-    auto each = [&](auto f) {
+    // always_inline: GCC otherwise leaves some of the ~130 instantiations out of line in this
+    // large function, and a call per instruction costs what the span saved.
+    auto each = [&](auto f) [[gnu::always_inline]] {
       Float* d = r + size_t(in.dst) * stride;
       for (uint32_t k = 0; k < n; ++k) {
         const Float v = f(k);
@@ -437,6 +439,16 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t stride
         }
         break;
       }
+      case Op::Dot: {
+        const Reg* list = x.lists.data() + in.a;
+        const uint32_t count = in.b;
+        each([&](uint32_t k) {
+          Float v = r[size_t(list[0]) * stride + k] * r[size_t(list[count]) * stride + k];
+          for (uint32_t e = 1; e < count; ++e) v = r[size_t(list[e]) * stride + k] * r[size_t(list[count + e]) * stride + k] + v;
+          return v;
+        });
+        break;
+      }
       // The geometry and tessellation control stages run one block (n == 1).
       case Op::EmitVertex:
         if (sink) sink->emitVertex(r, m[0]);
@@ -453,63 +465,105 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t stride
 
 }  // namespace
 
+// What is pending at a CFG block: nothing, every lane of every block (uniform control flow, no
+// masks stored), or the per-block masks in `pending`.
+enum class Pending : uint8_t { None, Full, Partial };
+
 void execute(const Executable& x, Float* r, uint32_t stride, uint32_t n, const SlotBinding* slots, const Mask* initial,
              Mask* killed, StageSink* sink) {
-  // pending[i * n + k]: the lanes of block k waiting to run CFG block i.
+  // pending[i * n + k]: the lanes of block k waiting to run CFG block i (when state[i] is Partial).
   thread_local std::vector<Mask> pending;
-  pending.assign(x.blocks.size() * n, Mask::none());
+  thread_local std::vector<Pending> state;
+  pending.resize(x.blocks.size() * n);
+  state.assign(x.blocks.size(), Pending::None);
+  bool initialFull = true;
   for (uint32_t k = 0; k < n; ++k) {
     pending[k] = initial[k];
     killed[k] = Mask::none();
+    initialFull = initialFull && simd::all(initial[k]);
   }
+  state[0] = initialFull ? Pending::Full : Pending::Partial;
   Mask m[kMaxBlocks], lanes[kMaxBlocks];
   size_t i = 0;
   while (i < x.blocks.size()) {
-    Mask* p = pending.data() + i * n;
-    bool any = false, full = true;
-    for (uint32_t k = 0; k < n; ++k) {
-      m[k] = p[k];
-      p[k] = Mask::none();
-      any = any || simd::any(m[k]);
-      full = full && simd::all(m[k]);
-    }
-    if (!any) {
+    const Pending here = state[i];
+    state[i] = Pending::None;
+    if (here == Pending::None) {
       ++i;
       continue;
+    }
+    bool full = here == Pending::Full;
+    if (full) {
+      std::fill_n(m, n, Mask::all());
+    } else {
+      const Mask* p = pending.data() + i * n;
+      bool any = false;
+      full = true;
+      for (uint32_t k = 0; k < n; ++k) {
+        m[k] = p[k];
+        any = any || simd::any(m[k]);
+        full = full && simd::all(m[k]);
+      }
+      if (!any) {
+        ++i;
+        continue;
+      }
     }
     const Block& b = x.blocks[i];
     if (full) runBlock<true>(x, b, r, stride, n, slots, m, sink);
     else runBlock<false>(x, b, r, stride, n, slots, m, sink);
     size_t next = i + 1;
-    // Sends lanes[0..n) along e: phi copies for exactly those lanes, then into the target's masks.
-    auto follow = [&](const Edge& e) {
-      bool taken = false, all = true;
-      for (uint32_t k = 0; k < n; ++k) {
-        taken = taken || simd::any(lanes[k]);
-        all = all && simd::all(lanes[k]);
+    // Sends lanes[0..n) along e (all lanes of all blocks when `all`): phi copies for exactly
+    // those lanes, then into the target's pending lanes.
+    auto follow = [&](const Edge& e, bool all) {
+      if (!all) {
+        bool taken = false;
+        all = true;
+        for (uint32_t k = 0; k < n; ++k) {
+          taken = taken || simd::any(lanes[k]);
+          all = all && simd::all(lanes[k]);
+        }
+        if (!taken) return;
       }
-      if (!taken) return;
       for (uint32_t c = e.copyBegin; c < e.copyEnd; ++c) {
         const EdgeCopy& copy = x.edgeCopies[c];
         Float* d = r + size_t(copy.dst) * stride;
         const Float* s = r + size_t(copy.src) * stride;
-        for (uint32_t k = 0; k < n; ++k) d[k] = all ? s[k] : simd::select(lanes[k], s[k], d[k]);
+        if (all) std::copy_n(s, n, d);
+        else for (uint32_t k = 0; k < n; ++k) d[k] = simd::select(lanes[k], s[k], d[k]);
       }
-      Mask* target = pending.data() + size_t(e.target) * n;
-      for (uint32_t k = 0; k < n; ++k) target[k] |= lanes[k];
+      Pending& target = state[e.target];
+      Mask* t = pending.data() + size_t(e.target) * n;
+      if (all || target == Pending::Full) {
+        target = Pending::Full;
+      } else if (target == Pending::None) {
+        std::copy_n(lanes, n, t);
+        target = Pending::Partial;
+      } else {
+        for (uint32_t k = 0; k < n; ++k) t[k] |= lanes[k];
+      }
       if (e.target <= i) next = std::min<size_t>(next, e.target);
     };
     switch (b.terminator) {
       case Terminator::Branch:
-        std::copy(m, m + n, lanes);
-        follow(b.edges[0]);
+        std::copy_n(m, n, lanes);
+        follow(b.edges[0], full);
         break;
       case Terminator::CondBranch: {
         const Float* c = r + size_t(b.condition) * stride;
-        for (uint32_t k = 0; k < n; ++k) lanes[k] = m[k] & Mask(asInt(c[k]));
-        follow(b.edges[0]);
-        for (uint32_t k = 0; k < n; ++k) lanes[k] = m[k] & ~Mask(asInt(c[k]));
-        follow(b.edges[1]);
+        // A condition the same in every running lane sends all of them one way.
+        bool allTrue = true, allFalse = true;
+        for (uint32_t k = 0; k < n; ++k) {
+          const Mask ck(asInt(c[k]));
+          lanes[k] = m[k] & ck;
+          allTrue = allTrue && simd::none(m[k] & ~ck);
+          allFalse = allFalse && simd::none(lanes[k]);
+        }
+        if (!allFalse) follow(b.edges[0], full && allTrue);
+        if (!allTrue) {
+          for (uint32_t k = 0; k < n; ++k) lanes[k] = m[k] & ~Mask(asInt(c[k]));
+          follow(b.edges[1], full && allFalse);
+        }
         break;
       }
       case Terminator::Switch: {
@@ -519,10 +573,10 @@ void execute(const Executable& x, Float* r, uint32_t stride, uint32_t n, const S
             lanes[k] = m[k] & simd::equal(asInt(selector[k]), Int(b.edges[e].caseValue));
             m[k] = m[k] & ~lanes[k];
           }
-          follow(b.edges[e]);
+          follow(b.edges[e], false);
         }
-        std::copy(m, m + n, lanes);
-        follow(b.edges[0]);
+        std::copy_n(m, n, lanes);
+        follow(b.edges[0], false);
         break;
       }
       case Terminator::Kill:

@@ -757,9 +757,11 @@ class Translator {
   }
 
   Reg dot(const std::vector<Reg>& a, const std::vector<Reg>& b) {
-    Reg s = emit(Op::FMul, a[0], b[0]);
-    for (size_t i = 1; i < a.size(); ++i) s = emit(Op::FFma, a[i], b[i], s);
-    return s;
+    if (a.size() == 1) return emit(Op::FMul, a[0], b[0]);
+    const uint32_t list = uint32_t(x_.lists.size());
+    x_.lists.insert(x_.lists.end(), a.begin(), a.end());
+    x_.lists.insert(x_.lists.end(), b.begin(), b.begin() + ptrdiff_t(a.size()));
+    return emit(Op::Dot, list, Reg(a.size()));
   }
   std::vector<Reg> regsOf(uint32_t id) const { return val(id).regs; }
   // Column c of a matrix value with `rows` rows.
@@ -991,9 +993,9 @@ class Translator {
         const uint32_t rows = sizeOf(in[1]), cols = uint32_t(v.size());
         std::vector<Reg> regs(rows);
         for (uint32_t r = 0; r < rows; ++r) {
-          Reg s = emit(Op::FMul, m[r], v[0]);
-          for (uint32_t c = 1; c < cols; ++c) s = emit(Op::FFma, m[c * rows + r], v[c], s);
-          regs[r] = s;
+          std::vector<Reg> row(cols);
+          for (uint32_t c = 0; c < cols; ++c) row[c] = m[c * rows + r];
+          regs[r] = dot(row, std::vector<Reg>(v.begin(), v.begin() + cols));
         }
         define(in[2], std::move(regs));
         return;
@@ -1013,9 +1015,9 @@ class Translator {
         std::vector<Reg> regs(rows * cols);
         for (uint32_t c = 0; c < cols; ++c)
           for (uint32_t r = 0; r < rows; ++r) {
-            Reg s = emit(Op::FMul, a[r], b[c * inner]);
-            for (uint32_t k = 1; k < inner; ++k) s = emit(Op::FFma, a[k * rows + r], b[c * inner + k], s);
-            regs[c * rows + r] = s;
+            std::vector<Reg> row(inner);
+            for (uint32_t k = 0; k < inner; ++k) row[k] = a[k * rows + r];
+            regs[c * rows + r] = dot(row, column(b, inner, c));
           }
         define(in[2], std::move(regs));
         return;

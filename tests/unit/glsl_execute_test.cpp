@@ -165,5 +165,51 @@ void main() {
                           11, &slot);
 }
 
+// dot(), matrix x vector and matrix x matrix become one Dot instruction per result component,
+// which rounds exactly like the multiply-then-add sequence it replaces: a0*b0, then a1*b1 + s, ...
+TEST(GlslExecute, DotProductsAreOneInstructionAndRoundLikeMultiplyAdd) {
+  const glsl::Executable x = translateFragment(R"(#version 330 core
+in vec4 v;
+out vec4 c;
+uniform mat3 m;
+void main() {
+  vec3 mv = m * v.xyz;
+  c = vec4(dot(v.xyz, v.yzw), dot(v, v.wzyx), mv.y, dot(v.xy, v.zw));
+}
+)");
+  size_t dots = 0, multiplyAdds = 0;
+  for (const glsl::Instr& in : x.code) {
+    dots += in.op == glsl::Op::Dot;
+    multiplyAdds += in.op == glsl::Op::FFma;
+  }
+  EXPECT_EQ(dots, 6u);  // three dot() calls and three rows of m * v (GLSL folds nothing here)
+  EXPECT_EQ(multiplyAdds, 0u);
+  std::vector<Float> r = registerFile(x, 1);
+  const glsl::InterfaceVar* in = nullptr;
+  const glsl::InterfaceVar* out = nullptr;
+  for (const glsl::InterfaceVar& var : x.inputs)
+    if (var.name == "v") in = &var;
+  for (const glsl::InterfaceVar& var : x.outputs)
+    if (var.name == "c") out = &var;
+  ASSERT_TRUE(in && out);
+  glsl::execute(x, r.data(), nullptr, Mask::all());
+  for (int lane = 0; lane < simd::kLanes; ++lane) {
+    float v[4];
+    for (int i = 0; i < 4; ++i) v[i] = r[in->base + glsl::Reg(i)][lane];
+    volatile float s = v[0] * v[1];
+    s = v[1] * v[2] + s;
+    s = v[2] * v[3] + s;
+    EXPECT_EQ(r[out->base][lane], s) << "lane " << lane;
+    volatile float t = v[0] * v[3];
+    t = v[1] * v[2] + t;
+    t = v[2] * v[1] + t;
+    t = v[3] * v[0] + t;
+    EXPECT_EQ(r[out->base + 1][lane], t) << "lane " << lane;
+    volatile float u = v[0] * v[2];
+    u = v[1] * v[3] + u;
+    EXPECT_EQ(r[out->base + 3][lane], u) << "lane " << lane;
+  }
+}
+
 }  // namespace
 }  // namespace glint
