@@ -2,9 +2,11 @@
 // bench/scenes/glsl_shaders.h (Phong, value noise, texture-heavy) compiled from GLSL and run by
 // glint's interpreter, and the same shaders written by hand as C++ shaders against glint's pipeline
 // API (the C++ twins below). Both render a full-screen quad through the same device with one worker
-// thread; the fragments/s ratio of a pair is what the interpreter costs for that shader (issue 8:
-// a GLSL shader is to stay within 3x of its C++ twin). Run: build/bin/glint_stage_bench
-// --benchmark_filter=Twin.
+// thread (timed in real time: the device's worker thread does the work); the Mpix/s ratio of a
+// pair is what the interpreter costs for that shader (issue 8: a GLSL shader is to stay within 3x
+// of its C++ twin). Run: build/bin/glint_stage_bench --benchmark_filter=Twin. The noise twin calls
+// simd::sin, glint's per-lane libm sine, where the interpreter has its own 8-lane polynomial; that
+// is why GLSL wins there.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -224,12 +226,12 @@ void BM_TwinNoiseCpp(benchmark::State& state) { drawLoop(state, noiseTwin().prog
 void BM_TwinNoiseGlsl(benchmark::State& state) { runGlsl(state, bench::kNoiseFragment); }
 void BM_TwinTextureCpp(benchmark::State& state) { drawLoop(state, textureTwin().program); }
 void BM_TwinTextureGlsl(benchmark::State& state) { runGlsl(state, bench::kTextureFragment); }
-BENCHMARK(BM_TwinPhongCpp)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TwinPhongGlsl)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TwinNoiseCpp)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TwinNoiseGlsl)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TwinTextureCpp)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TwinTextureGlsl)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TwinPhongCpp)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TwinPhongGlsl)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TwinNoiseCpp)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TwinNoiseGlsl)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TwinTextureCpp)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TwinTextureGlsl)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace glint

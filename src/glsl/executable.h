@@ -46,6 +46,9 @@ enum class Op : uint8_t {
   // component order (so it rounds exactly like that sequence): dot, length, normalize and every
   // matrix product row. One instruction instead of b, with no intermediate registers.
   Dot,
+  // list[b..2b) = normalize(list[0..b)) for b >= 2 components: the Dot above, then 1 / sqrt,
+  // then one multiply per component, rounding exactly like those instructions one by one.
+  Normalize,
   // geometry and tessellation control stages: handed to execute()'s StageSink
   EmitVertex, EndPrimitive, Barrier,
 };

@@ -449,6 +449,24 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t stride
         });
         break;
       }
+      case Op::Normalize: {
+        const Reg* list = x.lists.data() + in.a;
+        const uint32_t count = in.b;
+        for (uint32_t k = 0; k < n; ++k) {
+          const BlockRegs regs{r, stride, k};
+          Float s = regs[list[0]] * regs[list[0]];
+          for (uint32_t e = 1; e < count; ++e) s = regs[list[e]] * regs[list[e]] + s;
+          const Float inv = Float(1.0f) / simd::sqrt(s);
+          // All sources are read before any result is written: a result may reuse a source.
+          Float out[4];
+          for (uint32_t e = 0; e < count; ++e) out[e] = regs[list[e]] * inv;
+          for (uint32_t e = 0; e < count; ++e) {
+            Float& d = regs[list[count + e]];
+            d = Full ? out[e] : simd::select(m[k], out[e], d);
+          }
+        }
+        break;
+      }
       // The geometry and tessellation control stages run one block (n == 1).
       case Op::EmitVertex:
         if (sink) sink->emitVertex(r, m[0]);

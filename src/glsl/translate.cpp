@@ -1241,9 +1241,19 @@ class Translator {
       }
       case GLSLstd450Normalize: {
         const std::vector<Reg> v = a(0);
-        const Reg inv = emit(Op::InverseSqrt, dot(v, v));
         std::vector<Reg> regs;
-        for (Reg r : v) regs.push_back(emit(Op::FMul, r, inv));
+        if (v.size() == 1) {
+          const Reg inv = emit(Op::InverseSqrt, dot(v, v));
+          regs.push_back(emit(Op::FMul, v[0], inv));
+        } else {
+          const uint32_t list = uint32_t(x_.lists.size());
+          x_.lists.insert(x_.lists.end(), v.begin(), v.end());
+          for (size_t i = 0; i < v.size(); ++i) {
+            regs.push_back(newReg());
+            x_.lists.push_back(regs.back());
+          }
+          x_.code.push_back(Instr{Op::Normalize, kNoReg, list, Reg(v.size()), kNoReg});
+        }
         define(in[2], std::move(regs));
         return;
       }

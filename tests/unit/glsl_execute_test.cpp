@@ -5,6 +5,7 @@
 // texture lookups). Shaders go through the real front end and translator.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -208,6 +209,42 @@ void main() {
     volatile float u = v[0] * v[2];
     u = v[1] * v[3] + u;
     EXPECT_EQ(r[out->base + 3][lane], u) << "lane " << lane;
+  }
+}
+
+// normalize() of a vector is one Normalize instruction, rounding like Dot, 1 / sqrt and a
+// multiply per component done one by one.
+TEST(GlslExecute, NormalizeIsOneInstructionAndRoundsLikeItsSteps) {
+  const glsl::Executable x = translateFragment(R"(#version 330 core
+in vec4 v;
+out vec4 c;
+void main() { c = vec4(normalize(v.xyz), 1.0); }
+)");
+  size_t normalizes = 0, others = 0;
+  for (const glsl::Instr& in : x.code) {
+    normalizes += in.op == glsl::Op::Normalize;
+    others += in.op == glsl::Op::Dot || in.op == glsl::Op::InverseSqrt || in.op == glsl::Op::FMul;
+  }
+  EXPECT_EQ(normalizes, 1u);
+  EXPECT_EQ(others, 0u);
+  std::vector<Float> r = registerFile(x, 1);
+  const glsl::InterfaceVar* in = nullptr;
+  const glsl::InterfaceVar* out = nullptr;
+  for (const glsl::InterfaceVar& var : x.inputs)
+    if (var.name == "v") in = &var;
+  for (const glsl::InterfaceVar& var : x.outputs)
+    if (var.name == "c") out = &var;
+  ASSERT_TRUE(in && out);
+  glsl::execute(x, r.data(), nullptr, Mask::all());
+  for (int lane = 0; lane < simd::kLanes; ++lane) {
+    float v[3];
+    for (int i = 0; i < 3; ++i) v[i] = r[in->base + glsl::Reg(i)][lane];
+    volatile float s = v[0] * v[0];
+    s = v[1] * v[1] + s;
+    s = v[2] * v[2] + s;
+    volatile float root = std::sqrt(s);
+    volatile float inv = 1.0f / root;
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(r[out->base + glsl::Reg(i)][lane], v[i] * inv) << "lane " << lane << " component " << i;
   }
 }
 
