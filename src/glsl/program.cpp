@@ -64,7 +64,8 @@ struct ThreadRegisters {
   std::vector<Float> regs;
 };
 
-Float* registersFor(const StageState& s, uint32_t stride = 1) {
+// Only the first `blocks` columns are reset for the run (a small triangle's span is 1 or 2).
+Float* registersFor(const StageState& s, uint32_t stride = 1, uint32_t blocks = 1) {
   thread_local std::vector<ThreadRegisters> files;
   ThreadRegisters* file = nullptr;
   for (ThreadRegisters& f : files)
@@ -84,8 +85,9 @@ Float* registersFor(const StageState& s, uint32_t stride = 1) {
     file->version = s.version;
   }
   Float* r = file->regs.data();
-  for (auto [begin, end] : s.exe.clearRanges) std::fill(r + size_t(begin) * stride, r + size_t(end) * stride, Float(0.0f));
-  for (const EdgeCopy& c : s.exe.initCopies) std::copy_n(r + size_t(c.src) * stride, stride, r + size_t(c.dst) * stride);
+  for (auto [begin, end] : s.exe.clearRanges)
+    for (Reg g = begin; g < end; ++g) std::fill_n(r + size_t(g) * stride, blocks, Float(0.0f));
+  for (const EdgeCopy& c : s.exe.initCopies) std::copy_n(r + size_t(c.src) * stride, blocks, r + size_t(c.dst) * stride);
   return r;
 }
 
@@ -166,7 +168,7 @@ class GlslFragmentShader final : public FragmentShader {
  private:
   void runSpan(const FragmentInput* in, FragmentOutput* out, uint32_t n) const {
     constexpr uint32_t kStride = kMaxBlocks;
-    Float* r = registersFor(s_, kStride);
+    Float* r = registersFor(s_, kStride, n);
     auto at = [&](Reg g, uint32_t k) -> Float& { return r[size_t(g) * kStride + k]; };
     for (uint32_t k = 0; k < n; ++k) {
       const FragmentInput& f = in[k];
