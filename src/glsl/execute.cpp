@@ -198,9 +198,12 @@ void runTexture(const TextureOp& t, const BlockRegs& r, const SlotBinding& b, Fl
 
 // Runs the instructions of `block` for blocks [0, n) of the register file, whose lane masks are
 // m[0..n). Full: every lane of every block is active, so writes need no mask.
-template <bool Full>
-void runBlock(const Executable& x, const Block& block, Float* r, uint32_t stride, uint32_t n, const SlotBinding* slots,
+// One: a single block in a one-block file (the vertex, geometry and tessellation stages), so
+// the block loops and register strides fold away at compile time.
+template <bool Full, bool One>
+void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileStride, uint32_t blocks, const SlotBinding* slots,
               const Mask* m, StageSink* sink) {
+  const uint32_t stride = One ? 1u : fileStride, n = One ? 1u : blocks;
   const Instr* code = x.code.data();
   for (uint32_t pc = block.begin; pc < block.end; ++pc) {
     const Instr& in = code[pc];
@@ -490,8 +493,14 @@ enum class Pending : uint8_t { None, Full, Partial };
 void execute(const Executable& x, Float* r, uint32_t stride, uint32_t n, const SlotBinding* slots, const Mask* initial,
              Mask* killed, StageSink* sink) {
   // pending[i * n + k]: the lanes of block k waiting to run CFG block i (when state[i] is Partial).
-  thread_local std::vector<Mask> pending;
-  thread_local std::vector<Pending> state;
+  // One thread_local (each costs a __tls_get_addr call in the shared library).
+  struct Scratch {
+    std::vector<Mask> pending;
+    std::vector<Pending> state;
+  };
+  thread_local Scratch scratch;
+  std::vector<Mask>& pending = scratch.pending;
+  std::vector<Pending>& state = scratch.state;
   pending.resize(x.blocks.size() * n);
   state.assign(x.blocks.size(), Pending::None);
   bool initialFull = true;
@@ -528,8 +537,9 @@ void execute(const Executable& x, Float* r, uint32_t stride, uint32_t n, const S
       }
     }
     const Block& b = x.blocks[i];
-    if (full) runBlock<true>(x, b, r, stride, n, slots, m, sink);
-    else runBlock<false>(x, b, r, stride, n, slots, m, sink);
+    const bool one = n == 1 && stride == 1;
+    if (full) one ? runBlock<true, true>(x, b, r, stride, n, slots, m, sink) : runBlock<true, false>(x, b, r, stride, n, slots, m, sink);
+    else one ? runBlock<false, true>(x, b, r, stride, n, slots, m, sink) : runBlock<false, false>(x, b, r, stride, n, slots, m, sink);
     size_t next = i + 1;
     // Sends lanes[0..n) along e (all lanes of all blocks when `all`): phi copies for exactly
     // those lanes, then into the target's pending lanes.

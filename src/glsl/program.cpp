@@ -85,8 +85,11 @@ Float* registersFor(const StageState& s, uint32_t stride = 1, uint32_t blocks = 
     file->version = s.version;
   }
   Float* r = file->regs.data();
-  for (auto [begin, end] : s.exe.clearRanges)
-    for (Reg g = begin; g < end; ++g) std::fill_n(r + size_t(g) * stride, blocks, Float(0.0f));
+  for (auto [begin, end] : s.exe.clearRanges) {
+    if (blocks == stride) std::fill(r + size_t(begin) * stride, r + size_t(end) * stride, Float(0.0f));
+    else
+      for (Reg g = begin; g < end; ++g) std::fill_n(r + size_t(g) * stride, blocks, Float(0.0f));
+  }
   for (const EdgeCopy& c : s.exe.initCopies) std::copy_n(r + size_t(c.src) * stride, blocks, r + size_t(c.dst) * stride);
   return r;
 }
