@@ -493,6 +493,15 @@ enum class Pending : uint8_t { None, Full, Partial };
 void execute(const Executable& x, Float* r, uint32_t stride, uint32_t n, const SlotBinding* slots, const Mask* initial,
              Mask* killed, StageSink* sink) {
   // pending[i * n + k]: the lanes of block k waiting to run CFG block i (when state[i] is Partial).
+  // Straight-line code (one CFG block: most vertex shaders, simple fragment shaders) with every
+  // lane active needs no scheduling.
+  if (x.blocks.size() == 1 && std::all_of(initial, initial + n, [](Mask lanes) { return simd::all(lanes); })) {
+    const Block& b = x.blocks[0];
+    if (n == 1 && stride == 1) runBlock<true, true>(x, b, r, stride, n, slots, initial, sink);
+    else runBlock<true, false>(x, b, r, stride, n, slots, initial, sink);
+    for (uint32_t k = 0; k < n; ++k) killed[k] = b.terminator == Terminator::Kill ? initial[k] : Mask::none();
+    return;
+  }
   // One thread_local (each costs a __tls_get_addr call in the shared library).
   struct Scratch {
     std::vector<Mask> pending;

@@ -57,7 +57,7 @@ struct StageState {
 
 // A register file per thread and stage, refreshed when the stage's uniforms change.
 // It holds `stride` blocks laid out [register][block] (see execute.h): 1 for the per-vertex and
-// per-primitive stages, kMaxBlocks for fragments, which run a span of blocks at once.
+// per-primitive stages and lone fragment blocks, kMaxBlocks for fragment spans.
 struct ThreadRegisters {
   uint64_t serial = 0, version = 0;
   uint32_t stride = 1;
@@ -170,9 +170,11 @@ class GlslFragmentShader final : public FragmentShader {
 
  private:
   void runSpan(const FragmentInput* in, FragmentOutput* out, uint32_t n) const {
-    constexpr uint32_t kStride = kMaxBlocks;
-    Float* r = registersFor(s_, kStride, n);
-    auto at = [&](Reg g, uint32_t k) -> Float& { return r[size_t(g) * kStride + k]; };
+    // A lone block (small triangles) runs in a one-block file, which takes the interpreter's
+    // compile-time single-block path; spans use a kMaxBlocks-wide file.
+    const uint32_t stride = n == 1 ? 1 : kMaxBlocks;
+    Float* r = registersFor(s_, stride, n);
+    auto at = [&](Reg g, uint32_t k) -> Float& { return r[size_t(g) * stride + k]; };
     for (uint32_t k = 0; k < n; ++k) {
       const FragmentInput& f = in[k];
       for (const Link& l : s_.inputs) at(l.reg, k) = toRegister(f.varyings[l.slot], l.kind);
@@ -189,7 +191,7 @@ class GlslFragmentShader final : public FragmentShader {
     // Helper lanes run too, so derivatives see whole quads.
     simd::Mask initial[kMaxBlocks], killed[kMaxBlocks];
     std::fill_n(initial, n, simd::Mask::all());
-    execute(s_.exe, r, kStride, n, s_.slots.data(), initial, killed);
+    execute(s_.exe, r, stride, n, s_.slots.data(), initial, killed);
     for (uint32_t k = 0; k < n; ++k) {
       for (const Link& l : s_.outputs) out[k].color[l.slot / 4][l.slot % 4] = fromRegister(at(l.reg, k), l.kind);
       if (depth_) out[k].depth = at(depth_->base, k);
