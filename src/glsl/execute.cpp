@@ -239,8 +239,9 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
       case Op::Step: each([&](uint32_t k) { return simd::select(simd::lessThan(B(k), A(k)), Float(0.0f), Float(1.0f)); }); break;
       case Op::SmoothStep:
         each([&](uint32_t k) {
-        const Float t = simd::clamp((C(k) - A(k)) / (B(k) - A(k)), Float(0.0f), Float(1.0f));
-        return t * t * (Float(3.0f) - Float(2.0f) * t);});
+          const Float t = simd::clamp((C(k) - A(k)) / (B(k) - A(k)), Float(0.0f), Float(1.0f));
+          return t * t * (Float(3.0f) - Float(2.0f) * t);
+        });
         break;
       case Op::FAbs: each([&](uint32_t k) { return simd::abs(A(k)); }); break;
       case Op::FSign:
@@ -306,33 +307,38 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
       case Op::INeg: each([&](uint32_t k) { return asFloat(Int(0) - asInt(A(k))); }); break;
       case Op::SAbs:
         each([&](uint32_t k) {
-        const Int a = asInt(A(k));
-        return asFloat(simd::select(simd::lessThan(a, Int(0)), Int(0) - a, a));});
+          const Int a = asInt(A(k));
+          return asFloat(simd::select(simd::lessThan(a, Int(0)), Int(0) - a, a));
+        });
         break;
       case Op::SSign:
         each([&](uint32_t k) {
-        const Int a = asInt(A(k));
-        return asFloat(simd::select(simd::greaterThan(a, Int(0)), Int(1), simd::select(simd::lessThan(a, Int(0)), Int(-1), Int(0))));});
+          const Int a = asInt(A(k));
+          return asFloat(simd::select(simd::greaterThan(a, Int(0)), Int(1), simd::select(simd::lessThan(a, Int(0)), Int(-1), Int(0))));
+        });
         break;
       case Op::SMin: each([&](uint32_t k) { return asFloat(simd::min(asInt(A(k)), asInt(B(k)))); }); break;
       case Op::SMax: each([&](uint32_t k) { return asFloat(simd::max(asInt(A(k)), asInt(B(k)))); }); break;
       case Op::UMin:
         each([&](uint32_t k) {
-        const Int a = asInt(A(k)), b = asInt(B(k));
-        return asFloat(simd::select(unsignedLess(b, a), b, a));});
+          const Int a = asInt(A(k)), b = asInt(B(k));
+          return asFloat(simd::select(unsignedLess(b, a), b, a));
+        });
         break;
       case Op::UMax:
         each([&](uint32_t k) {
-        const Int a = asInt(A(k)), b = asInt(B(k));
-        return asFloat(simd::select(unsignedLess(a, b), b, a));});
+          const Int a = asInt(A(k)), b = asInt(B(k));
+          return asFloat(simd::select(unsignedLess(a, b), b, a));
+        });
         break;
       case Op::SClamp: each([&](uint32_t k) { return asFloat(simd::min(simd::max(asInt(A(k)), asInt(B(k))), asInt(C(k)))); }); break;
       case Op::UClamp:
         each([&](uint32_t k) {
-        Int a = asInt(A(k));
-        const Int lo = asInt(B(k)), hi = asInt(C(k));
-        a = simd::select(unsignedLess(a, lo), lo, a);
-        return asFloat(simd::select(unsignedLess(hi, a), hi, a));});
+          Int a = asInt(A(k));
+          const Int lo = asInt(B(k)), hi = asInt(C(k));
+          a = simd::select(unsignedLess(a, lo), lo, a);
+          return asFloat(simd::select(unsignedLess(hi, a), hi, a));
+        });
         break;
       case Op::And: each([&](uint32_t k) { return asFloat(asInt(A(k)) & asInt(B(k))); }); break;
       case Op::Or: each([&](uint32_t k) { return asFloat(asInt(A(k)) | asInt(B(k))); }); break;
@@ -371,12 +377,13 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
       case Op::FToS: each([&](uint32_t k) { return asFloat(simd::toInt(A(k))); }); break;
       case Op::FToU:
         each([&](uint32_t k) {
-        Int o;
-        for (int i = 0; i < simd::kLanes; ++i) {
-          const double d = std::clamp(double(A(k)[i]), 0.0, 4294967295.0);
-          o.set(i, int32_t(uint32_t(std::isnan(d) ? 0.0 : d)));
-        }
-        return asFloat(o);});
+          Int o;
+          for (int i = 0; i < simd::kLanes; ++i) {
+            const double d = std::clamp(double(A(k)[i]), 0.0, 4294967295.0);
+            o.set(i, int32_t(uint32_t(std::isnan(d) ? 0.0 : d)));
+          }
+          return asFloat(o);
+        });
         break;
       case Op::SToF: each([&](uint32_t k) { return simd::toFloat(asInt(A(k))); }); break;
       case Op::UToF:
