@@ -391,6 +391,19 @@ const InterfaceVar* matchOutput(const std::vector<InterfaceVar>& outputs, const 
   return byLocation;
 }
 
+// The GLSL version recorded by OpSource (SPIR-V 1.x section 3.32.2: language, version), or
+// `fallback` for SPIR-V without one (a module given as SPIR-V).
+int spirvSourceVersion(const std::vector<uint32_t>& words, int fallback) {
+  constexpr uint32_t kOpSource = 3;
+  for (size_t i = 5; i < words.size();) {
+    const uint32_t count = words[i] >> 16;
+    if (count == 0) break;
+    if ((words[i] & 0xffff) == kOpSource && count >= 3) return int(words[i + 2]);
+    i += count;
+  }
+  return fallback;
+}
+
 int compatibilityAttribute(const std::string& name) {
   if (name == "gl_Vertex") return 0;
   if (name == "gl_Normal") return 2;
@@ -436,6 +449,7 @@ struct Program::Impl {
   std::unique_ptr<GlslGeometryShader> geometryShader;
   std::vector<std::optional<SlotBinding>> namedTcs, namedTes, namedGs;
   StageState* lastGeometry = &vs;  // the stage whose outputs the fragment shader reads
+  int fragmentVersion = 450;        // the fragment shader's #version (OpSource), for link()
 
   std::array<StageState*, 5> stages() { return {&vs, &fs, &tcs, &tes, &gs}; }
   StageState& stage(Stage s) { return *stages()[size_t(s)]; }
@@ -502,8 +516,11 @@ std::string Program::Impl::link(const CompileOptions& options) {
     const InterfaceVar* out = nullptr;
     for (const InterfaceVar& o : lastGeometry->exe.outputs)
       if (o.builtin == Builtin::None && o.name == source) out = &o;
-    // An unwritten built-in varying is undefined (its registers stay 0).
-    if (!out && compatibility) continue;
+    // An unwritten built-in varying is undefined (its registers stay 0). So is an unwritten
+    // user varying from GLSL 1.30 on; GLSL 1.10 / 1.20 make it a link error (1.20 section 7.6
+    // "must be written"), and Mesa draws the line at 1.30 too. Inputs the shader never reads
+    // are gone from the SPIR-V by now, so they never reach this check (as in Mesa).
+    if (!out && (compatibility || fragmentVersion >= 130)) continue;
     if (!out) return "link: fragment shader input '" + in.name + "' is not written by the vertex shader";
     if (out->kinds.size() != in.kinds.size() && !compatibility) return "link: varying '" + in.name + "' has different types in the two stages";
     for (size_t k = 0; k < std::min(in.kinds.size(), out->kinds.size()); ++k) {
@@ -689,6 +706,7 @@ CompileResult Program::compile(const ShaderStages& stages, const CompileOptions&
     return result;
   }
   impl->program.attributeMask = 0;
+  impl->fragmentVersion = spirvSourceVersion(compiled.spirv[1], impl->fragmentVersion);
   std::string error = impl->linkGeometryStages();
   if (error.empty()) {
     const int chained = impl->program.varyingCount;
@@ -740,6 +758,7 @@ CompileResult Program::compile(std::string_view vertexSource, std::string_view f
     stage->exe.disassembly = disassemble(*words);
   }
   impl->program.attributeMask = 0;
+  impl->fragmentVersion = spirvSourceVersion(spirv.fragmentSpirv, impl->fragmentVersion);
   const std::string error = impl->link(options);
   if (!error.empty()) {
     result.log += error + "\n";
