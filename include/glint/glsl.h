@@ -53,6 +53,10 @@ enum class Stage : uint8_t { Vertex, Fragment, TessControl, TessEvaluation, Geom
 struct ShaderSource {
   std::string_view glsl;
   std::span<const uint32_t> spirv;
+  // Further GLSL compilation units of the same stage, linked with `glsl` (GL 2.0 section 2.15.2
+  // lets several shader objects of one type be attached: one defines main, the others functions
+  // and globals it declares).
+  std::vector<std::string_view> moreGlsl;
 };
 
 // Every stage of a program; vertex and fragment are required, tessellation control needs

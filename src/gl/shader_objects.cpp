@@ -156,6 +156,9 @@ void linkProgram(GlContext& c, ProgramObject& p) {
   p.validated = false;
   p.log.clear();
   const ShaderObject* stages[5] = {};  // indexed like glsl::Stage
+  // Further shader objects of a stage (GL 2.0 section 2.15.2: several may be attached; one
+  // has main), linked into the stage by the front end.
+  std::vector<std::string_view> more[5];
   for (GLuint name : p.attached) {
     auto it = s.shaders.find(name);
     if (it == s.shaders.end()) continue;
@@ -165,11 +168,10 @@ void linkProgram(GlContext& c, ProgramObject& p) {
       return;
     }
     const ShaderObject*& slot = stages[int(stageOf(sh.type))];
-    if (slot) {
-      p.log = "error: glint links one shader per stage (several were attached)\n";
-      return;
-    }
-    slot = &sh;
+    if (slot)
+      more[int(stageOf(sh.type))].push_back(sh.source);
+    else
+      slot = &sh;
   }
   const ShaderObject* vs = stages[int(glsl::Stage::Vertex)];
   const ShaderObject* fs = stages[int(glsl::Stage::Fragment)];
@@ -197,10 +199,16 @@ void linkProgram(GlContext& c, ProgramObject& p) {
   auto compile = [&](const glsl::CompileOptions& o) {
     const std::string_view vertex = vs ? std::string_view(vs->source) : kDefaultVertexShader;
     const std::string_view fragment = fs ? std::string_view(fs->source) : kDefaultFragmentShader;
-    if (!tcs && !tes && !gs) return glsl::Program::compile(vertex, fragment, o);
+    const bool several = std::any_of(std::begin(more), std::end(more), [](const auto& m) { return !m.empty(); });
+    if (!tcs && !tes && !gs && !several) return glsl::Program::compile(vertex, fragment, o);
     glsl::ShaderStages all;
     all.vertex.glsl = vertex;
     all.fragment.glsl = fragment;
+    all.vertex.moreGlsl = more[int(glsl::Stage::Vertex)];
+    all.fragment.moreGlsl = more[int(glsl::Stage::Fragment)];
+    all.tessControl.moreGlsl = more[int(glsl::Stage::TessControl)];
+    all.tessEvaluation.moreGlsl = more[int(glsl::Stage::TessEvaluation)];
+    all.geometry.moreGlsl = more[int(glsl::Stage::Geometry)];
     if (tcs) all.tessControl.glsl = tcs->source;
     if (tes) all.tessEvaluation.glsl = tes->source;
     if (gs) all.geometry.glsl = gs->source;

@@ -162,6 +162,13 @@ StageCheck checkStage(Stage stage, std::string_view source) {
 
 StagesResult compileStagesToSpirv(const std::string_view (&sources)[kStageCount],
                                   const std::vector<uint32_t> (&spirvIn)[kStageCount]) {
+  const std::vector<std::string_view> none[kStageCount];
+  return compileStagesToSpirv(sources, none, spirvIn);
+}
+
+StagesResult compileStagesToSpirv(const std::string_view (&sources)[kStageCount],
+                                  const std::vector<std::string_view> (&moreSources)[kStageCount],
+                                  const std::vector<uint32_t> (&spirvIn)[kStageCount]) {
   static constexpr EShLanguage kLanguages[kStageCount] = {EShLangVertex, EShLangFragment, EShLangTessControl,
                                                          EShLangTessEvaluation, EShLangGeometry};
   static constexpr const char* kNames[kStageCount] = {"vertex", "fragment", "tessellation control",
@@ -170,18 +177,26 @@ StagesResult compileStagesToSpirv(const std::string_view (&sources)[kStageCount]
   std::lock_guard lock(glslangMutex());
   StagesResult result;
   std::unique_ptr<glslang::TShader> shaders[kStageCount];
+  std::vector<std::unique_ptr<glslang::TShader>> moreShaders;
   bool ok = true, anyGlsl = false;
   for (int s = 0; s < kStageCount; ++s) {
     if (!spirvIn[s].empty() || sources[s].empty()) continue;
     shaders[s] = std::make_unique<glslang::TShader>(kLanguages[s]);
     ok &= parseStage(*shaders[s], sources[s], kNames[s], result.log);
     anyGlsl = true;
+    for (std::string_view more : moreSources[s]) {
+      moreShaders.push_back(std::make_unique<glslang::TShader>(kLanguages[s]));
+      ok &= parseStage(*moreShaders.back(), more, kNames[s], result.log);
+    }
   }
   if (!ok) return result;
   glslang::TProgram program;
   if (anyGlsl) {
+    // glslang merges the compilation units of one stage (TProgram::linkStage), resolving calls
+    // across them by signature; getIntermediate(stage) is then the merged tree.
     for (auto& shader : shaders)
       if (shader) program.addShader(shader.get());
+    for (auto& shader : moreShaders) program.addShader(shader.get());
     if (!program.link(EShMsgDefault)) {
       result.log += std::string("link:\n") + program.getInfoLog();
       return result;

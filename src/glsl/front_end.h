@@ -31,6 +31,10 @@ struct StagesResult {
 };
 StagesResult compileStagesToSpirv(const std::string_view (&sources)[kStageCount],
                                   const std::vector<uint32_t> (&spirvIn)[kStageCount]);
+// The same with further GLSL compilation units per stage (glslang links them into the stage).
+StagesResult compileStagesToSpirv(const std::string_view (&sources)[kStageCount],
+                                  const std::vector<std::string_view> (&moreSources)[kStageCount],
+                                  const std::vector<uint32_t> (&spirvIn)[kStageCount]);
 
 // SPIR-V as text, for diagnostics.
 std::string disassemble(const std::vector<uint32_t>& spirv);

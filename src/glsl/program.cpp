@@ -404,6 +404,13 @@ int spirvSourceVersion(const std::vector<uint32_t>& words, int fallback) {
   return fallback;
 }
 
+// A read input that the previous stage does not write: GLSL 1.10 / 1.20 (section 7.6: varyings
+// read "must be written") and 4.20 on (section 4.3.4: inputs must match an output) make it a
+// link error; 1.30-4.10 leave its value undefined. Mesa links exactly in 1.30-4.10, judged by the
+// highest version among the program's shaders. Inputs never read are gone from the optimized
+// SPIR-V, so they never reach the check (Mesa also looks only at used ones).
+bool unwrittenInputIsError(int programVersion) { return programVersion < 130 || programVersion >= 420; }
+
 int compatibilityAttribute(const std::string& name) {
   if (name == "gl_Vertex") return 0;
   if (name == "gl_Normal") return 2;
@@ -449,7 +456,7 @@ struct Program::Impl {
   std::unique_ptr<GlslGeometryShader> geometryShader;
   std::vector<std::optional<SlotBinding>> namedTcs, namedTes, namedGs;
   StageState* lastGeometry = &vs;  // the stage whose outputs the fragment shader reads
-  int fragmentVersion = 450;        // the fragment shader's #version (OpSource), for link()
+  int programVersion = 0;           // the highest #version of the stages (OpSource), for the links
 
   std::array<StageState*, 5> stages() { return {&vs, &fs, &tcs, &tes, &gs}; }
   StageState& stage(Stage s) { return *stages()[size_t(s)]; }
@@ -517,10 +524,8 @@ std::string Program::Impl::link(const CompileOptions& options) {
     for (const InterfaceVar& o : lastGeometry->exe.outputs)
       if (o.builtin == Builtin::None && o.name == source) out = &o;
     // An unwritten built-in varying is undefined (its registers stay 0). So is an unwritten
-    // user varying from GLSL 1.30 on; GLSL 1.10 / 1.20 make it a link error (1.20 section 7.6
-    // "must be written"), and Mesa draws the line at 1.30 too. Inputs the shader never reads
-    // are gone from the SPIR-V by now, so they never reach this check (as in Mesa).
-    if (!out && (compatibility || fragmentVersion >= 130)) continue;
+    // user varying, except where unwrittenInputIsError says otherwise.
+    if (!out && (compatibility || !unwrittenInputIsError(programVersion))) continue;
     if (!out) return "link: fragment shader input '" + in.name + "' is not written by the vertex shader";
     if (out->kinds.size() != in.kinds.size() && !compatibility) return "link: varying '" + in.name + "' has different types in the two stages";
     for (size_t k = 0; k < std::min(in.kinds.size(), out->kinds.size()); ++k) {
@@ -594,8 +599,10 @@ std::string Program::Impl::linkPerVertex(StageState& producer, bool producerArra
       default: continue;
     }
     const InterfaceVar* out = matchOutput(producer.exe.outputs, in, producerArrayed, false);
-    // An input the previous stage does not write is undefined, not a link error (Mesa warns);
-    // its registers are left as they are.
+    // An input the previous stage does not write is undefined up to GLSL 4.10 (Mesa warns); its
+    // registers are left as they are.
+    if (!out && unwrittenInputIsError(programVersion))
+      return std::string("link: ") + consumerName + " shader input '" + in.name + "' is not written by the previous stage";
     if (!out) continue;
     if (out->kinds.size() != in.kinds.size())
       return std::string("link: ") + consumerName + " shader input '" + in.name + "' has a different type in the previous stage";
@@ -672,10 +679,12 @@ CompileResult Program::compile(const ShaderStages& stages, const CompileOptions&
   static constexpr const char* kNames[kStageCount] = {"vertex", "fragment", "tessellation control", "tessellation evaluation",
                                                       "geometry"};
   std::string_view glsl[kStageCount];
+  std::vector<std::string_view> moreGlsl[kStageCount];
   std::vector<uint32_t> spirv[kStageCount];
   bool present[kStageCount];
   for (int s = 0; s < kStageCount; ++s) {
     glsl[s] = sources[s]->glsl;
+    moreGlsl[s] = sources[s]->moreGlsl;
     spirv[s].assign(sources[s]->spirv.begin(), sources[s]->spirv.end());
     present[s] = !glsl[s].empty() || !spirv[s].empty();
   }
@@ -687,7 +696,7 @@ CompileResult Program::compile(const ShaderStages& stages, const CompileOptions&
     result.log = "link: a tessellation control shader needs a tessellation evaluation shader\n";
     return result;
   }
-  StagesResult compiled = compileStagesToSpirv(glsl, spirv);
+  StagesResult compiled = compileStagesToSpirv(glsl, moreGlsl, spirv);
   result.log = compiled.log;
   if (!compiled.ok) return result;
   auto impl = std::make_unique<Impl>();
@@ -706,7 +715,8 @@ CompileResult Program::compile(const ShaderStages& stages, const CompileOptions&
     return result;
   }
   impl->program.attributeMask = 0;
-  impl->fragmentVersion = spirvSourceVersion(compiled.spirv[1], impl->fragmentVersion);
+  for (int s = 0; s < kStageCount; ++s)
+    if (present[s]) impl->programVersion = std::max(impl->programVersion, spirvSourceVersion(compiled.spirv[s], 450));
   std::string error = impl->linkGeometryStages();
   if (error.empty()) {
     const int chained = impl->program.varyingCount;
@@ -758,7 +768,7 @@ CompileResult Program::compile(std::string_view vertexSource, std::string_view f
     stage->exe.disassembly = disassemble(*words);
   }
   impl->program.attributeMask = 0;
-  impl->fragmentVersion = spirvSourceVersion(spirv.fragmentSpirv, impl->fragmentVersion);
+  impl->programVersion = std::max(spirvSourceVersion(spirv.vertexSpirv, 450), spirvSourceVersion(spirv.fragmentSpirv, 450));
   const std::string error = impl->link(options);
   if (!error.empty()) {
     result.log += error + "\n";
