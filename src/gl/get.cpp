@@ -346,7 +346,8 @@ GLINT_GL_API const GLubyte* GLAPIENTRY glGetString(GLenum name) {
             "GL_EXT_texture_lod_bias GL_EXT_texture_edge_clamp GL_EXT_rescale_normal "
             "GL_EXT_separate_specular_color GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
             "GL_SGIS_texture_lod GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader "
-            "GL_ARB_shading_language_100");
+            "GL_ARB_shading_language_100 GL_ARB_tessellation_shader GL_ARB_vertex_array_object "
+            "GL_ARB_explicit_attrib_location");
       default: return setError(c, GL_INVALID_ENUM), nullptr;
     }
   });

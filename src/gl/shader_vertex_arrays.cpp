@@ -6,6 +6,9 @@
 // context's live state (ShaderState::generic, VertexArrayState::elementArrayBuffer).
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "gl/draw.h"
 #include "gl/shader_state.h"
@@ -62,17 +65,21 @@ void bindVertexArray(GlContext& c, GLuint name) {
   s.boundVertexArray = name;
 }
 
-std::vector<std::string> extensionNames() {
+// GL_EXTENSIONS' names; a core profile before 4.0 rejects the tessellation shader types
+// (shader_objects.cpp isShaderType), so it does not list GL_ARB_tessellation_shader.
+std::vector<std::string> extensionNames(bool tessellation) {
   std::vector<std::string> names;
   const char* all = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
   for (const char* p = all; p && *p;) {
     const char* end = std::strchr(p, ' ');
     if (!end) end = p + std::strlen(p);
-    if (end > p) names.emplace_back(p, end);
+    if (end > p && (tessellation || std::string_view(p, size_t(end - p)) != "GL_ARB_tessellation_shader")) names.emplace_back(p, end);
     p = *end ? end + 1 : end;
   }
   return names;
 }
+
+bool namesTessellation(const ShaderState* s) { return !s || s->coreMajor == 0 || s->coreMajor >= 4; }
 
 }  // namespace
 
@@ -82,7 +89,7 @@ int queryVertexArrayState(GlContext& c, GLenum pname, double* v) {
     case GL_VERTEX_ARRAY_BINDING: v[0] = s ? s->boundVertexArray : 0; return 1;
     case GL_MAJOR_VERSION: v[0] = s && s->coreMajor ? s->coreMajor : 2; return 1;
     case GL_MINOR_VERSION: v[0] = s && s->coreMajor ? s->coreMinor : 1; return 1;
-    case GL_NUM_EXTENSIONS: v[0] = double(extensionNames().size()); return 1;
+    case GL_NUM_EXTENSIONS: v[0] = double(extensionNames(namesTessellation(s)).size()); return 1;
     case GL_CONTEXT_PROFILE_MASK: v[0] = s && s->coreMajor ? GL_CONTEXT_CORE_PROFILE_BIT : GL_CONTEXT_COMPATIBILITY_PROFILE_BIT; return 1;
     default: return 0;
   }
@@ -137,7 +144,8 @@ GLINT_GL_API const GLubyte* GLAPIENTRY glGetStringi(GLenum name, GLuint index) {
   return immediateReturn<const GLubyte*>(nullptr, [&](GlContext& c) -> const GLubyte* {
     if (name != GL_EXTENSIONS) return setError(c, GL_INVALID_ENUM), nullptr;
     // The list never changes, so the strings stay valid for the process (programs keep them).
-    static const std::vector<std::string> names = extensionNames();
+    static const std::vector<std::string> withTessellation = extensionNames(true), withoutTessellation = extensionNames(false);
+    const std::vector<std::string>& names = namesTessellation(shaderStateIfAny(c)) ? withTessellation : withoutTessellation;
     if (index >= names.size()) return setError(c, GL_INVALID_VALUE), nullptr;
     return reinterpret_cast<const GLubyte*>(names[index].c_str());
   });
