@@ -145,6 +145,11 @@ class Program {
   std::vector<ActiveAttribute> activeAttributes() const;
   // The texture unit a sampler uniform ("tex", "texs[1]") reads; -1 when no such sampler.
   int samplerUnit(std::string_view name) const;
+  // Two-sided colour (GL's VERTEX_PROGRAM_TWO_SIDE): when on, back-facing fragments read the
+  // vertex shader's gl_BackColor / gl_BackSecondaryColor as gl_Color / gl_SecondaryColor. Like
+  // a uniform, change it only while no draw with the program is queued.
+  void setTwoSidedColor(bool on);
+  bool twoSidedColor() const;
 
   // Textures: by unit (what sampler uniforms name), or straight to a sampler uniform by name.
   // A null texture unbinds; sampling an unbound unit returns (0, 0, 0, 1).

@@ -141,6 +141,10 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   }
   updateBuiltinUniforms(c, p);
   bindSamplers(c, p);
+  if (p.program->twoSidedColor() != s->vertexProgramTwoSide) {
+    settleProgram(c, p);
+    p.program->setTwoSidedColor(s->vertexProgramTwoSide);
+  }
 
   // An immediate-mode batch: its generic attributes were recorded per vertex.
   const bool fromBatch = !s->arrayDraw && !attributes.empty() && c.batch.count > 0 &&

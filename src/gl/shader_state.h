@@ -108,7 +108,7 @@ struct ShaderState {
   std::array<Vec4, kMaxVertexAttribs> genericCurrent{};  // glVertexAttrib
   std::array<GenericArray, kMaxVertexAttribs> generic{};
   bool vertexProgramPointSize = false;  // GL_VERTEX_PROGRAM_POINT_SIZE
-  bool vertexProgramTwoSide = false;    // GL_VERTEX_PROGRAM_TWO_SIDE (stored; no back colours yet)
+  bool vertexProgramTwoSide = false;    // GL_VERTEX_PROGRAM_TWO_SIDE (gl_BackColor on back faces)
   bool arrayDraw = false;  // inside a vertex-array draw (arrays.cpp): generic arrays apply
   // Per-vertex generic attributes of the immediate-mode batch (index = batch vertex), recorded
   // while a program is current.

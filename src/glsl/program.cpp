@@ -31,6 +31,7 @@ struct Link {
   Reg reg;
   int slot;
   ScalarKind kind;
+  int backSlot = -1;  // fragment gl_Color / gl_SecondaryColor: the back colour's slot, if written
 };
 
 // A tessellation or geometry stage's per-vertex register run, element i at reg + i * stride,
@@ -53,6 +54,7 @@ struct StageState {
   // Tessellation and geometry stages: per-vertex arrays, and patch values (TessControlOutput::patch).
   std::vector<VertexLink> vertexInputs, vertexOutputs;
   std::vector<Link> patchInputs, patchOutputs;
+  bool twoSidedColor = false;  // fragment: back-facing fragments read Link::backSlot
 };
 
 // A register file per thread and stage, refreshed when the stage's uniforms change.
@@ -152,7 +154,9 @@ class GlslFragmentShader final : public FragmentShader {
   }
   void run(const FragmentInput& in, FragmentOutput& out) const override {
     Float* r = registersFor(s_);
-    for (const Link& l : s_.inputs) r[l.reg] = toRegister(in.varyings[l.slot], l.kind);
+    // GL 2.1 section 2.15.3 (VERTEX_PROGRAM_TWO_SIDE): back-facing primitives read the back colours.
+    const bool back = s_.twoSidedColor && !in.frontFacing;
+    for (const Link& l : s_.inputs) r[l.reg] = toRegister(in.varyings[back && l.backSlot >= 0 ? l.backSlot : l.slot], l.kind);
     if (fragCoord_)
       for (int i = 0; i < 4; ++i) r[fragCoord_->base + i] = in.fragCoord[i];
     if (frontFacing_) r[frontFacing_->base] = simd::bitcastToFloat(Int(in.frontFacing ? -1 : 0));
@@ -528,13 +532,25 @@ std::string Program::Impl::link(const CompileOptions& options) {
     if (!out && (compatibility || !unwrittenInputIsError(programVersion))) continue;
     if (!out) return "link: fragment shader input '" + in.name + "' is not written by the vertex shader";
     if (out->kinds.size() != in.kinds.size() && !compatibility) return "link: varying '" + in.name + "' has different types in the two stages";
+    // The back colours a vertex shader writes for two-sided colour (GLSL 1.20 section 7.6).
+    const std::string backSource = in.name == "gl_Color" ? "gl_BackColor" : in.name == "gl_SecondaryColor" ? "gl_BackSecondaryColor" : "";
+    const InterfaceVar* back = nullptr;
+    if (!backSource.empty())
+      for (const InterfaceVar& o : lastGeometry->exe.outputs)
+        if (o.builtin == Builtin::None && o.name == backSource && o.kinds.size() == out->kinds.size()) back = &o;
     for (size_t k = 0; k < std::min(in.kinds.size(), out->kinds.size()); ++k) {
-      if (slot >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
+      if (slot + (back ? 1 : 0) >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
       const bool integer = in.kinds[k] != ScalarKind::Float;
       program.interpolation[slot] = integer ? Interpolation::Flat : in.interpolation;
       lastGeometry->outputs.push_back(Link{Reg(out->base + k), slot, out->kinds[k]});
-      fs.inputs.push_back(Link{Reg(in.base + k), slot, in.kinds[k]});
+      Link input{Reg(in.base + k), slot, in.kinds[k]};
       ++slot;
+      if (back) {
+        program.interpolation[slot] = program.interpolation[slot - 1];
+        lastGeometry->outputs.push_back(Link{Reg(back->base + k), slot, back->kinds[k]});
+        input.backSlot = slot++;
+      }
+      fs.inputs.push_back(input);
     }
   }
   program.varyingCount = slot;
@@ -1063,6 +1079,9 @@ std::vector<ActiveAttribute> Program::activeAttributes() const {
   }
   return list;
 }
+
+void Program::setTwoSidedColor(bool on) { impl_->fs.twoSidedColor = on; }
+bool Program::twoSidedColor() const { return impl_->fs.twoSidedColor; }
 
 int Program::samplerUnit(std::string_view name) const {
   for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe, &impl_->tcs.exe, &impl_->tes.exe, &impl_->gs.exe})
