@@ -150,6 +150,11 @@ class Program {
   // a uniform, change it only while no draw with the program is queued.
   void setTwoSidedColor(bool on);
   bool twoSidedColor() const;
+  // User clip planes in eye space, for a vertex shader that writes gl_ClipVertex (and not
+  // gl_ClipDistance): clip distance i = plane i . gl_ClipVertex; planes past the span are 0.
+  // Which distances clip is RasterState::clipDistanceMask's. Change only with no draw queued.
+  void setClipPlanes(std::span<const Vec4> eyePlanes);
+  std::span<const Vec4> clipPlanes() const;  // kMaxClipDistances planes
 
   // Textures: by unit (what sampler uniforms name), or straight to a sampler uniform by name.
   // A null texture unbinds; sampling an unbound unit returns (0, 0, 0, 1).

@@ -3,6 +3,7 @@
 // them, the generic attribute arrays and current values onto the program's attribute
 // locations, writes the built-in uniforms, binds each sampler's texture unit, and issues the
 // DrawCall with the GLSL program instead of the fixed-function one.
+#include <algorithm>
 #include <cstring>
 
 #include "gl/draw.h"
@@ -144,6 +145,12 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   if (p.program->twoSidedColor() != s->vertexProgramTwoSide) {
     settleProgram(c, p);
     p.program->setTwoSidedColor(s->vertexProgramTwoSide);
+  }
+  const std::span<const Vec4> planes = p.program->clipPlanes();
+  if (!std::equal(c.s.transform.clipPlane.begin(), c.s.transform.clipPlane.end(), planes.begin(),
+                  [](const Vec4& a, const Vec4& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; })) {
+    settleProgram(c, p);
+    p.program->setClipPlanes(c.s.transform.clipPlane);
   }
 
   // An immediate-mode batch: its generic attributes were recorded per vertex.

@@ -55,6 +55,7 @@ struct StageState {
   std::vector<VertexLink> vertexInputs, vertexOutputs;
   std::vector<Link> patchInputs, patchOutputs;
   bool twoSidedColor = false;  // fragment: back-facing fragments read Link::backSlot
+  std::array<Vec4, kMaxClipDistances> clipPlanes{};  // vertex: eye-space planes for gl_ClipVertex
 };
 
 // A register file per thread and stage, refreshed when the stage's uniforms change.
@@ -120,6 +121,9 @@ class GlslVertexShader final : public VertexShader {
     position_ = findBuiltin(s.exe.outputs, Builtin::Position);
     pointSize_ = findBuiltin(s.exe.outputs, Builtin::PointSize);
     clip_ = findBuiltin(s.exe.outputs, Builtin::ClipDistance);
+    clipVertex_ = nullptr;
+    for (const InterfaceVar& v : s.exe.outputs)
+      if (v.builtin == Builtin::None && v.name == "gl_ClipVertex" && v.kinds.size() == 4) clipVertex_ = &v;
     vertexId_ = findBuiltin(s.exe.inputs, Builtin::VertexId);
     instanceId_ = findBuiltin(s.exe.inputs, Builtin::InstanceId);
   }
@@ -132,14 +136,23 @@ class GlslVertexShader final : public VertexShader {
     if (position_)
       for (int i = 0; i < 4; ++i) out.position[i] = r[position_->base + i];
     out.pointSize = pointSize_ ? r[pointSize_->base] : Float(1.0f);
-    if (clip_)
+    if (clip_) {
       for (size_t i = 0; i < clip_->kinds.size() && i < kMaxClipDistances; ++i) out.clipDistance[i] = r[clip_->base + i];
+    } else if (clipVertex_) {
+      // GL 2.1 section 2.12 / GLSL 1.20 section 7.1: with gl_ClipVertex written, user clip
+      // planes (eye space) clip against it; distance i = plane_i . gl_ClipVertex.
+      const Float* v = r + clipVertex_->base;
+      for (int i = 0; i < kMaxClipDistances; ++i) {
+        const Vec4& p = s_.clipPlanes[size_t(i)];
+        out.clipDistance[i] = Float(p.x) * v[0] + Float(p.y) * v[1] + Float(p.z) * v[2] + Float(p.w) * v[3];
+      }
+    }
     for (const Link& l : s_.outputs) out.varyings[l.slot] = fromRegister(r[l.reg], l.kind);
   }
 
  private:
   const StageState& s_;
-  const InterfaceVar *position_, *pointSize_, *clip_, *vertexId_, *instanceId_;
+  const InterfaceVar *position_, *pointSize_, *clip_, *clipVertex_, *vertexId_, *instanceId_;
 };
 
 class GlslFragmentShader final : public FragmentShader {
@@ -1081,6 +1094,10 @@ std::vector<ActiveAttribute> Program::activeAttributes() const {
 }
 
 void Program::setTwoSidedColor(bool on) { impl_->fs.twoSidedColor = on; }
+void Program::setClipPlanes(std::span<const Vec4> eyePlanes) {
+  for (size_t i = 0; i < impl_->vs.clipPlanes.size(); ++i) impl_->vs.clipPlanes[i] = i < eyePlanes.size() ? eyePlanes[i] : Vec4(0.0f);
+}
+std::span<const Vec4> Program::clipPlanes() const { return impl_->vs.clipPlanes; }
 bool Program::twoSidedColor() const { return impl_->fs.twoSidedColor; }
 
 int Program::samplerUnit(std::string_view name) const {
