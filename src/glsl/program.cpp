@@ -583,7 +583,10 @@ std::string Program::Impl::link(const CompileOptions& options) {
     if (loc >= 0) usedColors |= 1u << std::min(loc, 31);
   }
   for (auto& [v, loc] : outs) {
-    const int vectors = std::max<int>(1, int(v->kinds.size() + 3) / 4);
+    int vectors = std::max<int>(1, int(v->kinds.size() + 3) / 4);
+    // glslang sizes gl_FragData by its default gl_MaxDrawBuffers (32); glint's draw buffers
+    // (GL_MAX_DRAW_BUFFERS) are the first kMaxColorOutputs, the rest go nowhere.
+    if (v->builtin == Builtin::FragData) vectors = std::min(vectors, kMaxColorOutputs);
     if (loc < 0) {
       for (int l = 0; l < kMaxColorOutputs && loc < 0; ++l)
         if (!(usedColors >> l & 1)) loc = l;
