@@ -140,8 +140,10 @@ void drawArraysNow(GlContext& c, GLenum mode, uint32_t first, uint32_t count, GL
     for (uint32_t i = 0; i < count; ++i) elements[i] = indices ? readIndex(indexType, indices, i, indexBytes) : first + i;
     auto batch = std::make_shared<VertexBatch>();
     expandArrays(c, elements, *batch);
-    auto draw = [batch, mode](GlContext& cc) {
+    std::shared_ptr<const GenericBatch> generic = captureGenericArrays(c, elements);  // programs' arrays
+    auto draw = [batch, generic, mode](GlContext& cc) {
       if (!beginStateChange(cc)) return;
+      const ListGenericArrays replay(cc, generic.get());
       drawBatch(cc, mode, *batch);
     };
     if (c.compilingList) {

@@ -1,7 +1,9 @@
 // Generic vertex attributes (GL 2.1 sections 2.7, 2.8, 6.1.14): glVertexAttrib* (current
 // values; index 0 between glBegin and glEnd emits a vertex like glVertex), glVertexAttribPointer,
 // glEnable/DisableVertexAttribArray and glGetVertexAttrib*. shader_draw.cpp reads this state.
+#include <algorithm>
 #include <cstring>
+#include <memory>
 
 #include "gl/draw.h"
 #include "gl/shader_state.h"
@@ -75,6 +77,78 @@ bool genericArrayZeroEnabled(const GlContext& c) {
   for (const GenericArray& a : s->generic)
     if (a.enabled) return true;
   return false;
+}
+
+namespace {
+size_t genericTypeBytes(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_DOUBLE: return 8;
+    default: return 4;
+  }
+}
+
+// Element i of a generic array as a vec4 (missing components 0, 0, 1; GL 2.1 section 2.8),
+// integer types normalized when the array says so (section 2.1.2); (0, 0, 0, 1) past the end of
+// its buffer.
+Vec4 readGenericElement(const GenericArray& a, uint32_t i) {
+  const size_t bytes = size_t(a.size) * genericTypeBytes(a.type);
+  const size_t stride = a.stride ? size_t(a.stride) : bytes;
+  const uint8_t* p = nullptr;
+  if (a.buffer) {
+    const size_t offset = reinterpret_cast<uintptr_t>(a.pointer) + size_t(i) * stride;
+    if (offset + bytes > a.buffer->data.size()) return Vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    p = a.buffer->data.data() + offset;
+  } else {
+    if (!a.pointer) return Vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    p = static_cast<const uint8_t*>(a.pointer) + size_t(i) * stride;
+  }
+  float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+  for (int k = 0; k < a.size && k < 4; ++k) {
+    const uint8_t* e = p + size_t(k) * genericTypeBytes(a.type);
+    auto get = [&](auto t, float scale) {
+      decltype(t) x;
+      std::memcpy(&x, e, sizeof x);
+      return a.normalized && scale > 0.0f ? std::max(float(x) / scale, -1.0f) : float(x);
+    };
+    switch (a.type) {
+      case GL_BYTE: v[k] = get(int8_t(), 127.0f); break;
+      case GL_UNSIGNED_BYTE: v[k] = get(uint8_t(), 255.0f); break;
+      case GL_SHORT: v[k] = get(int16_t(), 32767.0f); break;
+      case GL_UNSIGNED_SHORT: v[k] = get(uint16_t(), 65535.0f); break;
+      case GL_INT: v[k] = get(int32_t(), 2147483647.0f); break;
+      case GL_UNSIGNED_INT: v[k] = get(uint32_t(), 4294967295.0f); break;
+      case GL_DOUBLE: v[k] = get(double(), 0.0f); break;
+      default: v[k] = get(float(), 0.0f); break;
+    }
+  }
+  return Vec4(v[0], v[1], v[2], v[3]);
+}
+}  // namespace
+
+std::shared_ptr<const GenericBatch> captureGenericArrays(const GlContext& c, const std::vector<uint32_t>& elements) {
+  const ShaderState* s = shaderStateIfAny(c);
+  if (!s) return nullptr;
+  std::shared_ptr<GenericBatch> b;
+  for (int g = 0; g < kMaxVertexAttribs; ++g) {
+    const GenericArray& a = s->generic[size_t(g)];
+    if (!a.enabled) continue;
+    if (!b) b = std::make_shared<GenericBatch>();
+    std::vector<Vec4>& out = b->values[size_t(g)];
+    out.reserve(elements.size());
+    for (uint32_t e : elements) out.push_back(readGenericElement(a, e));
+  }
+  return b;
+}
+
+ListGenericArrays::ListGenericArrays(GlContext& c, const GenericBatch* batch) : s_(batch ? &shaderState(c) : nullptr) {
+  if (!s_) return;
+  saved_ = s_->listGeneric;
+  s_->listGeneric = batch;
+}
+ListGenericArrays::~ListGenericArrays() {
+  if (s_) s_->listGeneric = saved_;
 }
 
 ProgramArrayDraw::ProgramArrayDraw(GlContext& c) : s_(shaderStateIfAny(c)) {

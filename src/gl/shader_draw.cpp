@@ -163,10 +163,14 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
       if (size_t(src.ffSlot) < attributes.size()) va = attributes[size_t(src.ffSlot)];
       // gl_Vertex reads generic array 0 when that is enabled instead (they alias, section 2.7).
       if (src.ffSlot == kAttribPosition && s->arrayDraw && s->generic[0].enabled) va = genericStream(s->generic[0]);
+      if (src.ffSlot == kAttribPosition && s->listGeneric && !s->listGeneric->values[0].empty())
+        va = vec4Stream(s->listGeneric->values[0], uint32_t(s->listGeneric->values[0].size()));
     } else if (src.generic >= 0 && src.generic < kMaxVertexAttribs) {
       const int g = src.generic;
       const std::vector<Vec4>& recorded = s->batchGeneric[size_t(g)];
-      if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(s->generic[size_t(g)]);
+      const std::vector<Vec4>* listed = s->listGeneric ? &s->listGeneric->values[size_t(g)] : nullptr;
+      if (listed && !listed->empty()) va = vec4Stream(*listed, uint32_t(listed->size()));
+      else if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(s->generic[size_t(g)]);
       else if (g == 0 && !attributes.empty()) va = attributes[kAttribPosition];
       else if (fromBatch && recorded.size() >= c.batch.count) va = vec4Stream(recorded, c.batch.count);
       else va = constantStream(s->genericCurrent[size_t(g)]);

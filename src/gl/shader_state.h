@@ -113,6 +113,8 @@ struct ShaderState {
   // Per-vertex generic attributes of the immediate-mode batch (index = batch vertex), recorded
   // while a program is current.
   std::array<std::vector<Vec4>, kMaxVertexAttribs> batchGeneric{};
+  // A display list's vertex-array draw being replayed: its generic arrays (ListGenericArrays).
+  const struct GenericBatch* listGeneric = nullptr;
   // Render state of the last program draw, valid while the frame token lives.
   uint64_t renderStateSerial = 0;
   const RenderState* renderState = nullptr;
@@ -175,6 +177,26 @@ void recordGenericVertex(GlContext& c);
 // conventional vertex array is off: generic array 0 (GL 2.1 section 2.8), any in a core profile; ProgramArrayDraw marks a vertex-array draw, to which the
 // generic arrays apply.
 bool genericArrayZeroEnabled(const GlContext& c);
+// Generic arrays dereferenced when a vertex-array draw is compiled into a display list (GL 2.1
+// section 5.4: arrays are read at compile time): per generic index one value per element, empty
+// for a disabled array.
+struct GenericBatch {
+  std::array<std::vector<Vec4>, kMaxVertexAttribs> values{};
+};
+// arrays.cpp, compiling glDrawArrays / glDrawElements: null when no generic array is enabled.
+std::shared_ptr<const GenericBatch> captureGenericArrays(const GlContext& c, const std::vector<uint32_t>& elements);
+// While alive (replaying that draw), program draws read the batch's generic values.
+class ListGenericArrays {
+ public:
+  ListGenericArrays(GlContext& c, const GenericBatch* batch);
+  ~ListGenericArrays();
+  ListGenericArrays(const ListGenericArrays&) = delete;
+  ListGenericArrays& operator=(const ListGenericArrays&) = delete;
+
+ private:
+  ShaderState* s_;
+  const GenericBatch* saved_ = nullptr;
+};
 class ProgramArrayDraw {
  public:
   explicit ProgramArrayDraw(GlContext& c);
