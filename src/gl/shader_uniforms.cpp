@@ -138,11 +138,11 @@ bool builtinUniform(const std::string& fullName, ProgramObject::BuiltinUniform* 
         for (int row = 0; row < 3; ++row) v[col * 3 + row] = n.m[col][row];
     };
   } else if (base == "gl_NormalScale") {
-    // GL 1.5 section 2.11.3: the rescale factor (1 unless GL_RESCALE_NORMAL is on).
+    // GL 1.5 section 2.11.3's rescale factor of the modelview matrix. GLSL 1.20 section 7.5 does
+    // not tie it to GL_RESCALE_NORMAL, and Mesa reports it whether or not that is enabled.
     floats = 1;
     f = [](const GlContext& c, float* v) {
       *v = 1.0f;
-      if (!c.s.transform.rescaleNormal) return;
       const Mat4 inv = inverse(c.modelview.top());
       const float len = std::sqrt(inv.m[0][2] * inv.m[0][2] + inv.m[1][2] * inv.m[1][2] + inv.m[2][2] * inv.m[2][2]);
       if (len > 0.0f) *v = 1.0f / len;
