@@ -426,7 +426,11 @@ int spirvSourceVersion(const std::vector<uint32_t>& words, int fallback) {
 // link error; 1.30-4.10 leave its value undefined. Mesa links exactly in 1.30-4.10, judged by the
 // highest version among the program's shaders. Inputs never read are gone from the optimized
 // SPIR-V, so they never reach the check (Mesa also looks only at used ones).
-bool unwrittenInputIsError(int programVersion) { return programVersion < 130 || programVersion >= 420; }
+// A program whose modules carry no OpSource (SPIR-V given to the C++ API) has version 0: no rule,
+// the input is undefined.
+bool unwrittenInputIsError(int programVersion) {
+  return programVersion > 0 && (programVersion < 130 || programVersion >= 420);
+}
 
 int compatibilityAttribute(const std::string& name) {
   if (name == "gl_Vertex") return 0;
@@ -473,7 +477,7 @@ struct Program::Impl {
   std::unique_ptr<GlslGeometryShader> geometryShader;
   std::vector<std::optional<SlotBinding>> namedTcs, namedTes, namedGs;
   StageState* lastGeometry = &vs;  // the stage whose outputs the fragment shader reads
-  int programVersion = 0;           // the highest #version of the stages (OpSource), for the links
+  int programVersion = 0;           // the highest #version of the stages (OpSource; 0: none), for the links
 
   std::array<StageState*, 5> stages() { return {&vs, &fs, &tcs, &tes, &gs}; }
   StageState& stage(Stage s) { return *stages()[size_t(s)]; }
@@ -748,7 +752,7 @@ CompileResult Program::compile(const ShaderStages& stages, const CompileOptions&
   }
   impl->program.attributeMask = 0;
   for (int s = 0; s < kStageCount; ++s)
-    if (present[s]) impl->programVersion = std::max(impl->programVersion, spirvSourceVersion(compiled.spirv[s], 450));
+    if (present[s]) impl->programVersion = std::max(impl->programVersion, spirvSourceVersion(compiled.spirv[s], 0));
   std::string error = impl->linkGeometryStages();
   if (error.empty()) {
     const int chained = impl->program.varyingCount;
@@ -800,7 +804,7 @@ CompileResult Program::compile(std::string_view vertexSource, std::string_view f
     stage->exe.disassembly = disassemble(*words);
   }
   impl->program.attributeMask = 0;
-  impl->programVersion = std::max(spirvSourceVersion(spirv.vertexSpirv, 450), spirvSourceVersion(spirv.fragmentSpirv, 450));
+  impl->programVersion = std::max(spirvSourceVersion(spirv.vertexSpirv, 0), spirvSourceVersion(spirv.fragmentSpirv, 0));
   const std::string error = impl->link(options);
   if (!error.empty()) {
     result.log += error + "\n";
