@@ -53,6 +53,10 @@ enum class Stage : uint8_t { Vertex, Fragment, TessControl, TessEvaluation, Geom
 struct ShaderSource {
   std::string_view glsl;
   std::span<const uint32_t> spirv;
+  // Further GLSL compilation units of the same stage, linked with `glsl` (GL 2.0 section 2.15.2
+  // lets several shader objects of one type be attached: one defines main, the others functions
+  // and globals it declares).
+  std::vector<std::string_view> moreGlsl;
 };
 
 // Every stage of a program; vertex and fragment are required, tessellation control needs
@@ -141,6 +145,16 @@ class Program {
   std::vector<ActiveAttribute> activeAttributes() const;
   // The texture unit a sampler uniform ("tex", "texs[1]") reads; -1 when no such sampler.
   int samplerUnit(std::string_view name) const;
+  // Two-sided colour (GL's VERTEX_PROGRAM_TWO_SIDE): when on, back-facing fragments read the
+  // vertex shader's gl_BackColor / gl_BackSecondaryColor as gl_Color / gl_SecondaryColor. Like
+  // a uniform, change it only while no draw with the program is queued.
+  void setTwoSidedColor(bool on);
+  bool twoSidedColor() const;
+  // User clip planes in eye space, for a vertex shader that writes gl_ClipVertex (and not
+  // gl_ClipDistance): clip distance i = plane i . gl_ClipVertex; planes past the span are 0.
+  // Which distances clip is RasterState::clipDistanceMask's. Change only with no draw queued.
+  void setClipPlanes(std::span<const Vec4> eyePlanes);
+  std::span<const Vec4> clipPlanes() const;  // kMaxClipDistances planes
 
   // Textures: by unit (what sampler uniforms name), or straight to a sampler uniform by name.
   // A null texture unbinds; sampling an unbound unit returns (0, 0, 0, 1).

@@ -3,6 +3,7 @@
 // them, the generic attribute arrays and current values onto the program's attribute
 // locations, writes the built-in uniforms, binds each sampler's texture unit, and issues the
 // DrawCall with the GLSL program instead of the fixed-function one.
+#include <algorithm>
 #include <cstring>
 
 #include "gl/draw.h"
@@ -141,6 +142,16 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   }
   updateBuiltinUniforms(c, p);
   bindSamplers(c, p);
+  if (p.program->twoSidedColor() != s->vertexProgramTwoSide) {
+    settleProgram(c, p);
+    p.program->setTwoSidedColor(s->vertexProgramTwoSide);
+  }
+  const std::span<const Vec4> planes = p.program->clipPlanes();
+  if (!std::equal(c.s.transform.clipPlane.begin(), c.s.transform.clipPlane.end(), planes.begin(),
+                  [](const Vec4& a, const Vec4& b) { return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w; })) {
+    settleProgram(c, p);
+    p.program->setClipPlanes(c.s.transform.clipPlane);
+  }
 
   // An immediate-mode batch: its generic attributes were recorded per vertex.
   const bool fromBatch = !s->arrayDraw && !attributes.empty() && c.batch.count > 0 &&
@@ -152,10 +163,14 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
       if (size_t(src.ffSlot) < attributes.size()) va = attributes[size_t(src.ffSlot)];
       // gl_Vertex reads generic array 0 when that is enabled instead (they alias, section 2.7).
       if (src.ffSlot == kAttribPosition && s->arrayDraw && s->generic[0].enabled) va = genericStream(s->generic[0]);
+      if (src.ffSlot == kAttribPosition && s->listGeneric && !s->listGeneric->values[0].empty())
+        va = vec4Stream(s->listGeneric->values[0], uint32_t(s->listGeneric->values[0].size()));
     } else if (src.generic >= 0 && src.generic < kMaxVertexAttribs) {
       const int g = src.generic;
       const std::vector<Vec4>& recorded = s->batchGeneric[size_t(g)];
-      if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(s->generic[size_t(g)]);
+      const std::vector<Vec4>* listed = s->listGeneric ? &s->listGeneric->values[size_t(g)] : nullptr;
+      if (listed && !listed->empty()) va = vec4Stream(*listed, uint32_t(listed->size()));
+      else if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(s->generic[size_t(g)]);
       else if (g == 0 && !attributes.empty()) va = attributes[kAttribPosition];
       else if (fromBatch && recorded.size() >= c.batch.count) va = vec4Stream(recorded, c.batch.count);
       else va = constantStream(s->genericCurrent[size_t(g)]);

@@ -31,6 +31,7 @@ struct Link {
   Reg reg;
   int slot;
   ScalarKind kind;
+  int backSlot = -1;  // fragment gl_Color / gl_SecondaryColor: the back colour's slot, if written
 };
 
 // A tessellation or geometry stage's per-vertex register run, element i at reg + i * stride,
@@ -53,6 +54,8 @@ struct StageState {
   // Tessellation and geometry stages: per-vertex arrays, and patch values (TessControlOutput::patch).
   std::vector<VertexLink> vertexInputs, vertexOutputs;
   std::vector<Link> patchInputs, patchOutputs;
+  bool twoSidedColor = false;  // fragment: back-facing fragments read Link::backSlot
+  std::array<Vec4, kMaxClipDistances> clipPlanes{};  // vertex: eye-space planes for gl_ClipVertex
 };
 
 // A register file per thread and stage, refreshed when the stage's uniforms change.
@@ -128,6 +131,9 @@ class GlslVertexShader final : public VertexShader {
     position_ = findBuiltin(s.exe.outputs, Builtin::Position);
     pointSize_ = findBuiltin(s.exe.outputs, Builtin::PointSize);
     clip_ = findBuiltin(s.exe.outputs, Builtin::ClipDistance);
+    clipVertex_ = nullptr;
+    for (const InterfaceVar& v : s.exe.outputs)
+      if (v.builtin == Builtin::None && v.name == "gl_ClipVertex" && v.kinds.size() == 4) clipVertex_ = &v;
     vertexId_ = findBuiltin(s.exe.inputs, Builtin::VertexId);
     instanceId_ = findBuiltin(s.exe.inputs, Builtin::InstanceId);
   }
@@ -140,14 +146,23 @@ class GlslVertexShader final : public VertexShader {
     if (position_)
       for (int i = 0; i < 4; ++i) out.position[i] = r[position_->base + i];
     out.pointSize = pointSize_ ? r[pointSize_->base] : Float(1.0f);
-    if (clip_)
+    if (clip_) {
       for (size_t i = 0; i < clip_->kinds.size() && i < kMaxClipDistances; ++i) out.clipDistance[i] = r[clip_->base + i];
+    } else if (clipVertex_) {
+      // GL 2.1 section 2.12 / GLSL 1.20 section 7.1: with gl_ClipVertex written, user clip
+      // planes (eye space) clip against it; distance i = plane_i . gl_ClipVertex.
+      const Float* v = r + clipVertex_->base;
+      for (int i = 0; i < kMaxClipDistances; ++i) {
+        const Vec4& p = s_.clipPlanes[size_t(i)];
+        out.clipDistance[i] = Float(p.x) * v[0] + Float(p.y) * v[1] + Float(p.z) * v[2] + Float(p.w) * v[3];
+      }
+    }
     for (const Link& l : s_.outputs) out.varyings[l.slot] = fromRegister(r[l.reg], l.kind);
   }
 
  private:
   const StageState& s_;
-  const InterfaceVar *position_, *pointSize_, *clip_, *vertexId_, *instanceId_;
+  const InterfaceVar *position_, *pointSize_, *clip_, *clipVertex_, *vertexId_, *instanceId_;
 };
 
 class GlslFragmentShader final : public FragmentShader {
@@ -177,7 +192,10 @@ class GlslFragmentShader final : public FragmentShader {
     auto at = [&](Reg g, uint32_t k) -> Float& { return r[size_t(g) * stride + k]; };
     for (uint32_t k = 0; k < n; ++k) {
       const FragmentInput& f = in[k];
-      for (const Link& l : s_.inputs) at(l.reg, k) = toRegister(f.varyings[l.slot], l.kind);
+      // GL 2.1 section 2.15.3 (VERTEX_PROGRAM_TWO_SIDE): back-facing primitives read the back colours.
+      const bool back = s_.twoSidedColor && !f.frontFacing;
+      for (const Link& l : s_.inputs)
+        at(l.reg, k) = toRegister(f.varyings[back && l.backSlot >= 0 ? l.backSlot : l.slot], l.kind);
       if (fragCoord_)
         for (int i = 0; i < 4; ++i) at(fragCoord_->base + i, k) = f.fragCoord[i];
       if (frontFacing_) at(frontFacing_->base, k) = simd::bitcastToFloat(Int(f.frontFacing ? -1 : 0));
@@ -420,6 +438,30 @@ const InterfaceVar* matchOutput(const std::vector<InterfaceVar>& outputs, const 
   return byLocation;
 }
 
+// The GLSL version recorded by OpSource (SPIR-V 1.x section 3.32.2: language, version), or
+// `fallback` for SPIR-V without one (a module given as SPIR-V).
+int spirvSourceVersion(const std::vector<uint32_t>& words, int fallback) {
+  constexpr uint32_t kOpSource = 3;
+  for (size_t i = 5; i < words.size();) {
+    const uint32_t count = words[i] >> 16;
+    if (count == 0) break;
+    if ((words[i] & 0xffff) == kOpSource && count >= 3) return int(words[i + 2]);
+    i += count;
+  }
+  return fallback;
+}
+
+// A read input that the previous stage does not write: GLSL 1.10 / 1.20 (section 7.6: varyings
+// read "must be written") and 4.20 on (section 4.3.4: inputs must match an output) make it a
+// link error; 1.30-4.10 leave its value undefined. Mesa links exactly in 1.30-4.10, judged by the
+// highest version among the program's shaders. Inputs never read are gone from the optimized
+// SPIR-V, so they never reach the check (Mesa also looks only at used ones).
+// A program whose modules carry no OpSource (SPIR-V given to the C++ API) has version 0: no rule,
+// the input is undefined.
+bool unwrittenInputIsError(int programVersion) {
+  return programVersion > 0 && (programVersion < 130 || programVersion >= 420);
+}
+
 int compatibilityAttribute(const std::string& name) {
   if (name == "gl_Vertex") return 0;
   if (name == "gl_Normal") return 2;
@@ -465,6 +507,7 @@ struct Program::Impl {
   std::unique_ptr<GlslGeometryShader> geometryShader;
   std::vector<std::optional<SlotBinding>> namedTcs, namedTes, namedGs;
   StageState* lastGeometry = &vs;  // the stage whose outputs the fragment shader reads
+  int programVersion = 0;           // the highest #version of the stages (OpSource; 0: none), for the links
 
   std::array<StageState*, 5> stages() { return {&vs, &fs, &tcs, &tes, &gs}; }
   StageState& stage(Stage s) { return *stages()[size_t(s)]; }
@@ -531,17 +574,30 @@ std::string Program::Impl::link(const CompileOptions& options) {
     const InterfaceVar* out = nullptr;
     for (const InterfaceVar& o : lastGeometry->exe.outputs)
       if (o.builtin == Builtin::None && o.name == source) out = &o;
-    // An unwritten built-in varying is undefined (its registers stay 0).
-    if (!out && compatibility) continue;
+    // An unwritten built-in varying is undefined (its registers stay 0). So is an unwritten
+    // user varying, except where unwrittenInputIsError says otherwise.
+    if (!out && (compatibility || !unwrittenInputIsError(programVersion))) continue;
     if (!out) return "link: fragment shader input '" + in.name + "' is not written by the vertex shader";
     if (out->kinds.size() != in.kinds.size() && !compatibility) return "link: varying '" + in.name + "' has different types in the two stages";
+    // The back colours a vertex shader writes for two-sided colour (GLSL 1.20 section 7.6).
+    const std::string backSource = in.name == "gl_Color" ? "gl_BackColor" : in.name == "gl_SecondaryColor" ? "gl_BackSecondaryColor" : "";
+    const InterfaceVar* back = nullptr;
+    if (!backSource.empty())
+      for (const InterfaceVar& o : lastGeometry->exe.outputs)
+        if (o.builtin == Builtin::None && o.name == backSource && o.kinds.size() == out->kinds.size()) back = &o;
     for (size_t k = 0; k < std::min(in.kinds.size(), out->kinds.size()); ++k) {
-      if (slot >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
+      if (slot + (back ? 1 : 0) >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
       const bool integer = in.kinds[k] != ScalarKind::Float;
       program.interpolation[slot] = integer ? Interpolation::Flat : in.interpolation;
       lastGeometry->outputs.push_back(Link{Reg(out->base + k), slot, out->kinds[k]});
-      fs.inputs.push_back(Link{Reg(in.base + k), slot, in.kinds[k]});
+      Link input{Reg(in.base + k), slot, in.kinds[k]};
       ++slot;
+      if (back) {
+        program.interpolation[slot] = program.interpolation[slot - 1];
+        lastGeometry->outputs.push_back(Link{Reg(back->base + k), slot, back->kinds[k]});
+        input.backSlot = slot++;
+      }
+      fs.inputs.push_back(input);
     }
   }
   program.varyingCount = slot;
@@ -561,7 +617,10 @@ std::string Program::Impl::link(const CompileOptions& options) {
     if (loc >= 0) usedColors |= 1u << std::min(loc, 31);
   }
   for (auto& [v, loc] : outs) {
-    const int vectors = std::max<int>(1, int(v->kinds.size() + 3) / 4);
+    int vectors = std::max<int>(1, int(v->kinds.size() + 3) / 4);
+    // glslang sizes gl_FragData by its default gl_MaxDrawBuffers (32); glint's draw buffers
+    // (GL_MAX_DRAW_BUFFERS) are the first kMaxColorOutputs, the rest go nowhere.
+    if (v->builtin == Builtin::FragData) vectors = std::min(vectors, kMaxColorOutputs);
     if (loc < 0) {
       for (int l = 0; l < kMaxColorOutputs && loc < 0; ++l)
         if (!(usedColors >> l & 1)) loc = l;
@@ -606,8 +665,10 @@ std::string Program::Impl::linkPerVertex(StageState& producer, bool producerArra
       default: continue;
     }
     const InterfaceVar* out = matchOutput(producer.exe.outputs, in, producerArrayed, false);
-    // An input the previous stage does not write is undefined, not a link error (Mesa warns);
-    // its registers are left as they are.
+    // An input the previous stage does not write is undefined up to GLSL 4.10 (Mesa warns); its
+    // registers are left as they are.
+    if (!out && unwrittenInputIsError(programVersion))
+      return std::string("link: ") + consumerName + " shader input '" + in.name + "' is not written by the previous stage";
     if (!out) continue;
     if (out->kinds.size() != in.kinds.size())
       return std::string("link: ") + consumerName + " shader input '" + in.name + "' has a different type in the previous stage";
@@ -684,10 +745,12 @@ CompileResult Program::compile(const ShaderStages& stages, const CompileOptions&
   static constexpr const char* kNames[kStageCount] = {"vertex", "fragment", "tessellation control", "tessellation evaluation",
                                                       "geometry"};
   std::string_view glsl[kStageCount];
+  std::vector<std::string_view> moreGlsl[kStageCount];
   std::vector<uint32_t> spirv[kStageCount];
   bool present[kStageCount];
   for (int s = 0; s < kStageCount; ++s) {
     glsl[s] = sources[s]->glsl;
+    moreGlsl[s] = sources[s]->moreGlsl;
     spirv[s].assign(sources[s]->spirv.begin(), sources[s]->spirv.end());
     present[s] = !glsl[s].empty() || !spirv[s].empty();
   }
@@ -699,7 +762,7 @@ CompileResult Program::compile(const ShaderStages& stages, const CompileOptions&
     result.log = "link: a tessellation control shader needs a tessellation evaluation shader\n";
     return result;
   }
-  StagesResult compiled = compileStagesToSpirv(glsl, spirv);
+  StagesResult compiled = compileStagesToSpirv(glsl, moreGlsl, spirv);
   result.log = compiled.log;
   if (!compiled.ok) return result;
   auto impl = std::make_unique<Impl>();
@@ -718,6 +781,8 @@ CompileResult Program::compile(const ShaderStages& stages, const CompileOptions&
     return result;
   }
   impl->program.attributeMask = 0;
+  for (int s = 0; s < kStageCount; ++s)
+    if (present[s]) impl->programVersion = std::max(impl->programVersion, spirvSourceVersion(compiled.spirv[s], 0));
   std::string error = impl->linkGeometryStages();
   if (error.empty()) {
     const int chained = impl->program.varyingCount;
@@ -769,6 +834,7 @@ CompileResult Program::compile(std::string_view vertexSource, std::string_view f
     stage->exe.disassembly = disassemble(*words);
   }
   impl->program.attributeMask = 0;
+  impl->programVersion = std::max(spirvSourceVersion(spirv.vertexSpirv, 0), spirvSourceVersion(spirv.fragmentSpirv, 0));
   const std::string error = impl->link(options);
   if (!error.empty()) {
     result.log += error + "\n";
@@ -1063,6 +1129,13 @@ std::vector<ActiveAttribute> Program::activeAttributes() const {
   }
   return list;
 }
+
+void Program::setTwoSidedColor(bool on) { impl_->fs.twoSidedColor = on; }
+void Program::setClipPlanes(std::span<const Vec4> eyePlanes) {
+  for (size_t i = 0; i < impl_->vs.clipPlanes.size(); ++i) impl_->vs.clipPlanes[i] = i < eyePlanes.size() ? eyePlanes[i] : Vec4(0.0f);
+}
+std::span<const Vec4> Program::clipPlanes() const { return impl_->vs.clipPlanes; }
+bool Program::twoSidedColor() const { return impl_->fs.twoSidedColor; }
 
 int Program::samplerUnit(std::string_view name) const {
   for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe, &impl_->tcs.exe, &impl_->tes.exe, &impl_->gs.exe})
