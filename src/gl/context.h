@@ -558,6 +558,18 @@ struct GlContext {
   // Shader and program objects, generic vertex attributes (shader_state.h).
   std::shared_ptr<void> shaderPrivate;
 
+  // -- occlusion queries (GL 1.5 section 4.1.6A, queries.cpp); query objects are per context.
+  struct QueryObject {
+    bool begun = false;  // a query object once glBeginQuery used the name (glIsQuery)
+    uint64_t samples = 0;
+  };
+  std::unordered_map<GLuint, QueryObject> queries;  // names reserved by glGenQueries or begun
+  GLuint activeQuery = 0;                            // the SAMPLES_PASSED query in progress
+  uint64_t activeQueryStart = 0;                     // samplesPassedSoFar at its glBeginQuery
+  // Device::statistics().pixelsWritten (fragments that passed every test) already reset away
+  // by the per-frame statistics of GLINT_STATS (debug_output.cpp).
+  uint64_t samplesPassedBeforeReset = 0;
+
   // Derived-state serial: bumped by every state-changing command (caches compare it).
   uint64_t stateSerial = 1;
   // The program and render state of the last draw, reused while stateSerial is unchanged (reset

@@ -90,6 +90,7 @@ class EnvironmentDebugOutput final : public DebugOutput {
       std::fputs(text.c_str(), stderr);
       std::fflush(stderr);
     }
+    c.samplesPassedBeforeReset += s.pixelsWritten;  // occlusion queries span frames
     c.device->resetStatistics();
   }
 

@@ -342,7 +342,8 @@ GLINT_GL_API const GLubyte* GLAPIENTRY glGetString(GLenum name) {
       case GL_SHADING_LANGUAGE_VERSION: return reinterpret_cast<const GLubyte*>(shadingLanguageVersionString(c));
       case GL_EXTENSIONS:
         return reinterpret_cast<const GLubyte*>(
-            "GL_ARB_draw_buffers GL_ARB_multitexture GL_ARB_texture_cube_map GL_ARB_vertex_buffer_object GL_ARB_depth_texture "
+            "GL_ARB_draw_buffers GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_texture_cube_map "
+            "GL_ARB_vertex_buffer_object GL_ARB_depth_texture "
             "GL_ARB_shadow GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar "
             "GL_ARB_texture_env_dot3 GL_ARB_point_parameters GL_ARB_transpose_matrix GL_ARB_window_pos "
             "GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_blend_color GL_EXT_blend_minmax "

@@ -239,6 +239,7 @@ GLINT_GL_API void GLAPIENTRY glBlendEquationSeparate(GLenum rgb, GLenum alpha) {
     c.s.colorBuffer.blendEquationAlpha = alpha;
   });
 }
+GLINT_GL_ALIAS(glBlendEquationSeparateATI, glBlendEquationSeparate);
 GLINT_GL_API void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;
@@ -690,6 +691,7 @@ GLINT_GL_API void GLAPIENTRY glDrawBuffers(GLsizei n, const GLenum* bufs) {
   });
 }
 GLINT_GL_ALIAS(glDrawBuffersARB, glDrawBuffers);
+GLINT_GL_ALIAS(glDrawBuffersATI, glDrawBuffers);
 GLINT_GL_API void GLAPIENTRY glReadBuffer(GLenum mode) {
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;

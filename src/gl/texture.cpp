@@ -437,6 +437,12 @@ GLINT_GL_API void GLAPIENTRY glTexImage3D(GLenum target, GLint level, GLint inte
     withImage(c, img, pixels, [&](const void* p) { texImage(c, 3, target, level, internalFormat, width, height, depth, border, format, type, p); });
   });
 }
+// EXT_texture3D declares internalformat as GLenum, so this is a function rather than an alias.
+GLINT_GL_API void GLAPIENTRY glTexImage3DEXT(GLenum target, GLint level, GLenum internalFormat, GLsizei width,
+                                             GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type,
+                                             const GLvoid* pixels) {
+  glTexImage3D(target, level, GLint(internalFormat), width, height, depth, border, format, type, pixels);
+}
 GLINT_GL_API void GLAPIENTRY glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
                                              GLenum type, const GLvoid* pixels) {
   ClientImage img = captureImage(width, 1, 1, format, type, pixels);
@@ -537,6 +543,7 @@ GLINT_GL_API void GLAPIENTRY glCopyTexSubImage3D(GLenum target, GLint level, GLi
                                                  GLint x, GLint y, GLsizei width, GLsizei height) {
   listable([=](GlContext& c) { copySub(c, 3, target, level, xoffset, yoffset, zoffset, x, y, width, height); });
 }
+GLINT_GL_ALIAS(glCopyTexSubImage3DEXT, glCopyTexSubImage3D);
 
 GLINT_GL_API void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
   immediate([&](GlContext& c) {
