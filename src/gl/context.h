@@ -564,6 +564,7 @@ struct GlContext {
     uint64_t samples = 0;
   };
   std::unordered_map<GLuint, QueryObject> queries;  // names reserved by glGenQueries or begun
+  GLuint nextQuery = 1;                              // where glGenQueries looks for a free name
   GLuint activeQuery = 0;                            // the SAMPLES_PASSED query in progress
   uint64_t activeQueryStart = 0;                     // samplesPassedSoFar at its glBeginQuery
   // Device::statistics().pixelsWritten (fragments that passed every test) already reset away

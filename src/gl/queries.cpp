@@ -68,11 +68,10 @@ GLINT_GL_API void GLAPIENTRY glGenQueries(GLsizei n, GLuint* ids) {
   immediate([&](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (n < 0) return setError(c, GL_INVALID_VALUE);
-    GLuint next = 1;
     for (GLsizei i = 0; i < n; ++i) {
-      while (c.queries.count(next)) ++next;
-      c.queries[next] = {};
-      ids[i] = next;
+      while (c.nextQuery == 0 || c.queries.count(c.nextQuery)) ++c.nextQuery;
+      ids[i] = c.nextQuery++;
+      c.queries[ids[i]] = {};
     }
   });
 }
