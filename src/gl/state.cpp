@@ -1025,6 +1025,8 @@ glint::Vec4 planeToEye(const glint::Mat4& eyeFromObject, const glint::Vec4& p) {
 GLint integerFromNormalized(float v) {
   // Section 6.1.2: [-1, 1] maps linearly to the signed integer range; truncated like Mesa so
   // queries agree with the oracle.
+  // NaN (an unclamped current colour or normal can hold one) reads as 0.
+  if (std::isnan(v)) return 0;
   return GLint(std::clamp(double(v), -1.0, 1.0) * 2147483647.0);
 }
 }  // namespace glint::gl
