@@ -9,8 +9,8 @@
  * context renders into its own buffer; the image is copied into the oracle's buffer with
  * glDrawPixels. */
 #include "glsl_stages_oracle.h"
+#include "core_oracle.h"
 
-#include <stdlib.h>
 
 static const char *kVertex =
     "#version 400 core\n"
@@ -70,14 +70,8 @@ static const char *kFragment =
 
 void draw(void)
 {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 0, 0};
-    OSMesaContext main = OSMesaGetCurrentContext();
-    OSMesaContext core = OSMesaCreateContextAttribs(attribs, NULL);
-    printf("core-context %d\n", core != NULL);
-    if (!core) return;
-    GLubyte *pixels = calloc((size_t)kOracleWidth * kOracleHeight * 4, 1);
-    OSMesaMakeCurrent(core, pixels, GL_UNSIGNED_BYTE, kOracleWidth, kOracleHeight);
+    CoreOracle core;
+    if (!coreOracleBegin(&core, 4, 0)) return;
     GLint major = 0, minor = 0;
     glGetIntegerv(GL_MAJOR_VERSION, &major);
     glGetIntegerv(GL_MINOR_VERSION, &minor);
@@ -134,12 +128,5 @@ void draw(void)
     glDeleteBuffers(2, buffers);
     glDeleteProgram(p);
 
-    GLint width = 0, height = 0, format = 0;
-    void *buffer = NULL;
-    OSMesaGetColorBuffer(main, &width, &height, &format, &buffer);
-    OSMesaMakeCurrent(main, buffer, GL_UNSIGNED_BYTE, width, height);
-    glWindowPos2i(0, 0);
-    glDrawPixels(kOracleWidth, kOracleHeight, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-    OSMesaDestroyContext(core);
-    free(pixels);
+    coreOracleEnd(&core);
 }

@@ -3,9 +3,8 @@
  * layout(location) inputs and a user fragment output; two vertex array objects, each with its own
  * buffer, attribute layout and element buffer, drawn by binding them in turn. The core context
  * renders into its own buffer; the result is copied into the oracle's buffer with glDrawPixels. */
-#include "glsl_oracle.h"
+#include "core_oracle.h"
 
-#include <stdlib.h>
 
 static const char *kVertex =
     "#version 330 core\n"
@@ -23,14 +22,8 @@ static const char *kFragment =
 
 void draw(void)
 {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    OSMesaContext main = OSMesaGetCurrentContext();
-    OSMesaContext core = OSMesaCreateContextAttribs(attribs, NULL);
-    printf("core-context %d\n", core != NULL);
-    if (!core) return;
-    GLubyte *pixels = calloc((size_t)kOracleWidth * kOracleHeight * 4, 1);
-    OSMesaMakeCurrent(core, pixels, GL_UNSIGNED_BYTE, kOracleWidth, kOracleHeight);
+    CoreOracle core;
+    if (!coreOracleBegin(&core, 3, 3)) return;
     GLint major = 0, minor = 0, profile = 0;
     glGetIntegerv(GL_MAJOR_VERSION, &major);
     glGetIntegerv(GL_MINOR_VERSION, &minor);
@@ -91,13 +84,5 @@ void draw(void)
     glDeleteBuffers(3, vbo);
     glDeleteProgram(p);
 
-    /* Back in the oracle's compatibility context: show the core context's image. */
-    GLint width = 0, height = 0, format = 0;
-    void *buffer = NULL;
-    OSMesaGetColorBuffer(main, &width, &height, &format, &buffer);
-    OSMesaMakeCurrent(main, buffer, GL_UNSIGNED_BYTE, width, height);
-    glWindowPos2i(0, 0);
-    glDrawPixels(kOracleWidth, kOracleHeight, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-    OSMesaDestroyContext(core);
-    free(pixels);
+    coreOracleEnd(&core);
 }
