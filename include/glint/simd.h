@@ -301,6 +301,12 @@ inline Int bitcastToInt(Float x) {
   std::memcpy(&r.v, &x.v, sizeof r.v);
   return r;
 }
+// Rounds to the nearest integer, ties to even (as the FPU's default mode and llvmpipe's unorm
+// conversions do: 76.5 -> 76, 77.5 -> 78), for 0 <= x < 2^22 (e.g. a clamped colour times 255):
+// adding 1.5 * 2^23 leaves round(x) in the low mantissa bits of the sum.
+inline Int roundToIntSmallNonNegative(Float x) {
+  return bitcastToInt(x + Float(12582912.0f)) - Int(0x4B400000);
+}
 inline Float bitcastToFloat(Int x) {
   Float r;
   std::memcpy(&r.v, &x.v, sizeof r.v);

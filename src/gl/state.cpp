@@ -396,14 +396,6 @@ GLINT_GL_API void GLAPIENTRY glClear(GLbitfield mask) {
     glint::ClearRequest r;
     r.color = (mask & GL_COLOR_BUFFER_BIT) && s.colorBuffer.drawBuffer != GL_NONE;
     r.colorValue = s.colorBuffer.clearColor;
-    // Mesa (llvmpipe) converts the clear colour to 8 bits rounding half to even (0.3 * 255 =
-    // 76.5 -> 76), the core's clear half up (-> 77). On 8-bit targets the value is snapped to the
-    // even-rounded level here, so the core's conversion lands on it exactly.
-    bool eightBit = true;
-    for (int i = 0; i < glint::kMaxColorAttachments; ++i)
-      if (const glint::Image* img = fb->color(i)) eightBit &= img->format() != glint::Format::RGBA32F;
-    if (eightBit)
-      for (int i = 0; i < 4; ++i) r.colorValue[i] = std::nearbyint(r.colorValue[i] * 255.0f) / 255.0f;
     r.colorWriteMask = uint8_t((s.colorBuffer.colorMask[0] ? 1 : 0) | (s.colorBuffer.colorMask[1] ? 2 : 0) |
                                (s.colorBuffer.colorMask[2] ? 4 : 0) | (s.colorBuffer.colorMask[3] ? 8 : 0));
     r.depth = (mask & GL_DEPTH_BUFFER_BIT) && s.depth.writeMask && fb->depth();

@@ -715,15 +715,7 @@ struct Device::Impl {
           }
         }
       }
-      RasterCounters& total = counters[size_t(thread)];
-      total.fragmentsRasterized += counter.fragmentsRasterized;
-      total.fragmentsShaded += counter.fragmentsShaded;
-      total.pixelsWritten += counter.pixelsWritten;
-      total.killedStencil += counter.killedStencil;
-      total.killedDepth += counter.killedDepth;
-      total.killedEarly += counter.killedEarly;
-      total.discarded += counter.discarded;
-      total.killedAlpha += counter.killedAlpha;
+      counters[size_t(thread)] += counter;
     });
     for (RasterCounters& c : counters) {
       stats.fragmentsRasterized += c.fragmentsRasterized;

@@ -2,6 +2,7 @@
 #include "pipeline/fragment_ops.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace glint::pipeline {
@@ -280,9 +281,9 @@ Vec4v unpackRgba8(Int p) {
 }
 
 Int packRgba8(const Vec4v& c) {
-  // c in [0, 1]: round to nearest.
-  Int r = simd::toIntInRange(c.x * 255.0f + 0.5f), g = simd::toIntInRange(c.y * 255.0f + 0.5f);
-  Int b = simd::toIntInRange(c.z * 255.0f + 0.5f), a = simd::toIntInRange(c.w * 255.0f + 0.5f);
+  // c in [0, 1]: round to nearest, ties to even, as Mesa's float -> unorm8 conversions.
+  Int r = simd::roundToIntSmallNonNegative(c.x * 255.0f), g = simd::roundToIntSmallNonNegative(c.y * 255.0f);
+  Int b = simd::roundToIntSmallNonNegative(c.z * 255.0f), a = simd::roundToIntSmallNonNegative(c.w * 255.0f);
   return r | (g << 8) | (b << 16) | (a << 24);
 }
 
@@ -506,7 +507,8 @@ void clearRect(Framebuffer& target, const ClearRequest& request, int x0, int y0,
       Image* image = target.color(i);
       if (!image) continue;
       if (image->format() == Format::RGBA8) {
-        auto q = [](float f) { return uint32_t(std::clamp(f, 0.0f, 1.0f) * 255.0f + 0.5f); };
+        // Ties to even, as packRgba8 (std::nearbyint in the default rounding mode).
+        auto q = [](float f) { return uint32_t(std::nearbyint(std::clamp(f, 0.0f, 1.0f) * 255.0f)); };
         uint32_t value = q(c.x) | q(c.y) << 8 | q(c.z) << 16 | q(c.w) << 24;
         uint32_t keep = 0;
         for (int ch = 0; ch < 4; ++ch)

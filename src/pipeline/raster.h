@@ -22,6 +22,18 @@ struct alignas(64) RasterCounters {
   uint64_t pixelsWritten = 0;
   // Counted by the instrumented fragment stage only (DrawContext::instrumented).
   uint64_t killedStencil = 0, killedDepth = 0, killedEarly = 0, discarded = 0, killedAlpha = 0;
+
+  RasterCounters& operator+=(const RasterCounters& o) {
+    fragmentsRasterized += o.fragmentsRasterized;
+    fragmentsShaded += o.fragmentsShaded;
+    pixelsWritten += o.pixelsWritten;
+    killedStencil += o.killedStencil;
+    killedDepth += o.killedDepth;
+    killedEarly += o.killedEarly;
+    discarded += o.discarded;
+    killedAlpha += o.killedAlpha;
+    return *this;
+  }
 };
 
 void rasterizePrimitive(const RasterPrimitive& prim, const TileRect& tile, RasterCounters& counters);

@@ -156,7 +156,8 @@ void main() {
   c.program.mayDiscard = true;
   const Images im = render(g->program(), c.program, bentQuad());
   expectSameImage(im);
-  EXPECT_EQ(im.glsl->pixel(32, 32), test::rgba8(26, 51, 77));  // the clear colour shows through
+  // The clear colour (0.1, 0.2, 0.3) shows through: 25.5, 51, 76.5 round half to even.
+  EXPECT_EQ(im.glsl->pixel(32, 32), test::rgba8(26, 51, 76));
 }
 
 TEST(GlslImage, FragDepthMatchesCpp) {

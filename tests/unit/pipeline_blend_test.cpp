@@ -122,13 +122,13 @@ TEST(Blend, DisabledBlendingWritesTheSourceAndFactorsAreIgnored) {
   EXPECT_EQ(rig.h.pixel(1, 1), test::rgba8(204, 51, 153, 102));
 }
 
-TEST(Blend, Rgba8RoundsToNearestAndClamps) {
-  Harness h(256, 1);
+// Draws a full-screen quad whose colour is `colourAt(floor(x))` into a cleared 256 x 1 target.
+template <typename ColourAt>
+void drawColumns(Harness& h, ColourAt colourAt) {
   h.clear();
   auto vs = makeVertexShader([](const VertexInput& in, VertexOutput& out) { out.position = in.attributes[0]; });
-  auto fs = makeFragmentShader([](const FragmentInput& in, FragmentOutput& out) {
-    const simd::Float k = simd::floor(in.fragCoord.x);
-    out.color[0] = Vec4v((k + 0.49f) / 255.0f, (k + 0.51f) / 255.0f, k / 255.0f - 1.0f, k / 255.0f + 1.0f);
+  auto fs = makeFragmentShader([colourAt](const FragmentInput& in, FragmentOutput& out) {
+    out.color[0] = colourAt(simd::floor(in.fragCoord.x));
   });
   Program p;
   p.vertex = vs.get();
@@ -136,6 +136,13 @@ TEST(Blend, Rgba8RoundsToNearestAndClamps) {
   auto quad = test::fullscreenQuad(Vec4(1.0f));
   ASSERT_TRUE(h.draw(Primitive::Triangles, quad, p));
   h.flush();
+}
+
+TEST(Blend, Rgba8RoundsToNearestAndClamps) {
+  Harness h(256, 1);
+  drawColumns(h, [](simd::Float k) {
+    return Vec4v((k + 0.49f) / 255.0f, (k + 0.51f) / 255.0f, k / 255.0f - 1.0f, k / 255.0f + 1.0f);
+  });
   for (int x = 0; x < 256; ++x) {
     EXPECT_EQ(h.channel(x, 0, 0), x);
     EXPECT_EQ(h.channel(x, 0, 1), std::min(x + 1, 255));
@@ -261,6 +268,31 @@ TEST(Scissor, OnlyTheRectangleIsWritten) {
   ASSERT_TRUE(h.draw(Primitive::Triangles, quad, program.program, nullptr, 0, &empty));
   h.flush();
   EXPECT_EQ(h.countPixels(0), 256);
+}
+
+TEST(Blend, Rgba8TiesRoundToEvenAsMesa) {
+  // Mesa's float -> unorm8 conversions round half to even (measured: glColor (k + 0.5) / 255
+  // stores 0 2 2 4 4 ...); so do glint's fragment writes and clears.
+  Harness h(256, 1);
+  drawColumns(h, [](simd::Float k) {
+    return Vec4v((k + 0.5f) / 255.0f, simd::Float(0.3f), simd::Float(0.7f), simd::Float(0.5f));
+  });
+  int ties = 0;
+  for (int x = 0; x < 255; ++x) {
+    const float scaled = (float(x) + 0.5f) / 255.0f * 255.0f;
+    if (scaled == float(x) + 0.5f) ++ties;
+    EXPECT_EQ(h.channel(x, 0, 0), int(std::nearbyint(scaled))) << x;
+    EXPECT_EQ(h.channel(x, 0, 1), 76);   // 0.3 * 255 = 76.5 in float
+    EXPECT_EQ(h.channel(x, 0, 2), 178);  // 0.7 * 255 = 178.5
+    EXPECT_EQ(h.channel(x, 0, 3), 128);  // 127.5
+  }
+  EXPECT_GT(ties, 200);  // the ties are real, so half up would fail
+  ClearRequest r;
+  r.color = true;
+  r.colorValue = Vec4(0.3f, 0.7f, 0.5f, 0.1f);
+  h.device->clear(*h.fb, r);
+  h.flush();
+  EXPECT_EQ(h.pixel(3, 0), test::rgba8(76, 178, 128, 26));
 }
 
 TEST(Clear, WriteMasksAndScissor) {

@@ -83,6 +83,12 @@ TEST(Simd, ConversionsTruncateAndSaturate) {
   EXPECT_EQ(bitcastToFloat(Int(0x40000000))[0], 2.0f);
 }
 
+TEST(Simd, RoundToIntTiesToEven) {
+  const Int r = roundToIntSmallNonNegative(lanes({0.5f, 1.5f, 2.5f, 76.5f, 76.49f, 0.0f, 254.51f, 4194303.0f}));
+  const int expected[8] = {0, 2, 2, 76, 76, 0, 255, 4194303};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(r[i], expected[i]) << i;
+}
+
 TEST(Simd, FloorCeilFractMatchTheLibrary) {
   const float values[] = {-2.5f, -1.0f, -0.25f, 0.0f, 0.25f, 1.0f, 2.5f, 1e9f, -1e9f, 8388607.5f, -8388607.5f};
   for (float v : values) {
