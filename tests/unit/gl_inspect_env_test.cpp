@@ -2,7 +2,6 @@
 // test dlopens the built libOSMesa.so.8 (GLINT_OSMESA_PATH), sets GLINT_TRACE_PIXEL,
 // GLINT_TRACE_FILE, GLINT_DUMP or GLINT_STATS before creating the context (they are read then),
 // draws with plain GL calls and checks what the library wrote at glFinish.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #define GL_GLEXT_PROTOTYPES
@@ -19,21 +18,11 @@
 #include <vector>
 
 #include "io/png.h"
+#include "support/dropin.h"
 
 namespace {
 
-void* library() {
-  static void* lib = dlopen(GLINT_OSMESA_PATH, RTLD_NOW | RTLD_LOCAL);
-  return lib;
-}
-
-template <class F>
-F* fn(const char* name) {
-  void* p = dlsym(library(), name);
-  if (!p) ADD_FAILURE() << "missing symbol " << name;
-  return reinterpret_cast<F*>(p);
-}
-#define GL(name) fn<decltype(::name)>(#name)
+using glint::test::dropInLibrary;
 
 constexpr int kSize = 16;
 
@@ -56,7 +45,7 @@ std::string readFile(const std::filesystem::path& path) {
 class InspectEnv : public ::testing::Test {
  protected:
   void create(const std::vector<std::pair<const char*, std::string>>& variables) {
-    ASSERT_NE(library(), nullptr) << dlerror();
+    ASSERT_NE(dropInLibrary(), nullptr) << dlerror();
     for (const auto& [name, value] : variables) setenv(name, value.c_str(), 1);
     ctx_ = GL(OSMesaCreateContextExt)(OSMESA_RGBA, 24, 8, 0, nullptr);
     for (const auto& [name, value] : variables) unsetenv(name);

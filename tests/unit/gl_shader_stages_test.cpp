@@ -2,7 +2,6 @@
 // dlopens the built libOSMesa.so.8, GLINT_OSMESA_PATH): which context versions accept the new
 // shader types and name the new limits (Mesa's contexts all report 4.5, so the oracle cannot
 // check this), the patch state, and patches drawn with the default levels.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #define GL_GLEXT_PROTOTYPES
@@ -12,20 +11,11 @@
 
 #include <vector>
 
+#include "support/dropin.h"
+
 namespace {
 
-void* library() {
-  static void* lib = dlopen(GLINT_OSMESA_PATH, RTLD_NOW | RTLD_LOCAL);
-  return lib;
-}
-
-template <class F>
-F* fn(const char* name) {
-  void* p = dlsym(library(), name);
-  if (!p) ADD_FAILURE() << "missing symbol " << name;
-  return reinterpret_cast<F*>(p);
-}
-#define GL(name) fn<decltype(::name)>(#name)
+using glint::test::dropInLibrary;
 
 constexpr int kSize = 32;
 
@@ -71,7 +61,7 @@ GLint integer(GLenum pname) {
 }
 
 TEST(GlShaderStages, CoreVersionsGateTheStages) {
-  ASSERT_NE(library(), nullptr) << dlerror();
+  ASSERT_NE(dropInLibrary(), nullptr) << dlerror();
   {
     Context c(3, 1);
     ASSERT_TRUE(c.ok());
@@ -104,7 +94,7 @@ TEST(GlShaderStages, CoreVersionsGateTheStages) {
 }
 
 TEST(GlShaderStages, PatchStateIsPerContextAndValidated) {
-  ASSERT_NE(library(), nullptr) << dlerror();
+  ASSERT_NE(dropInLibrary(), nullptr) << dlerror();
   Context c(0, 0);
   ASSERT_TRUE(c.ok());
   GL(glPatchParameteri)(GL_PATCH_VERTICES, 32);
@@ -142,7 +132,7 @@ GLuint compile(GLenum type, const char* source) {
 // A full-viewport quad patch without a control shader: drawn with the default levels, culled
 // when an outer level it uses is 0 (GL 4.6 section 11.2.2).
 TEST(GlShaderStages, PatchesDrawWithDefaultLevels) {
-  ASSERT_NE(library(), nullptr) << dlerror();
+  ASSERT_NE(dropInLibrary(), nullptr) << dlerror();
   Context c(0, 0);
   ASSERT_TRUE(c.ok());
   const GLuint p = GL(glCreateProgram)();

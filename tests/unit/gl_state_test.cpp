@@ -2,7 +2,6 @@
 // libOSMesa.so.8 (GLINT_OSMESA_PATH) and calls its exported entry points, so it checks exactly
 // what a GL program sees: error semantics, state queries and their conversions, matrix stacks,
 // display-list record/replay, attribute stacks, and a rendered triangle in the user's buffer.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #define GL_GLEXT_PROTOTYPES
@@ -13,25 +12,16 @@
 #include <cmath>
 #include <vector>
 
+#include "support/dropin.h"
+
 namespace {
 
-void* library() {
-  static void* lib = dlopen(GLINT_OSMESA_PATH, RTLD_NOW | RTLD_LOCAL);
-  return lib;
-}
-
-template <class F>
-F* fn(const char* name) {
-  void* p = dlsym(library(), name);
-  if (!p) ADD_FAILURE() << "missing symbol " << name;
-  return reinterpret_cast<F*>(p);
-}
-#define GL(name) fn<decltype(::name)>(#name)
+using glint::test::dropInLibrary;
 
 class GlState : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_NE(library(), nullptr) << dlerror();
+    ASSERT_NE(dropInLibrary(), nullptr) << dlerror();
     ctx_ = GL(OSMesaCreateContextExt)(OSMESA_RGBA, 24, 8, 16, nullptr);
     ASSERT_NE(ctx_, nullptr);
     buffer_.assign(size_t(kSize) * kSize, 0);
