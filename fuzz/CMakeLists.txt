@@ -3,7 +3,8 @@
 # Two roles, chosen by GLINT_FUZZ:
 # - GLINT_FUZZ=ON: this is the clang build under <build>/fuzz, configured by build_fuzzers.cmake
 #   with AddressSanitizer + UBSan and libFuzzer coverage instrumentation on every glint target.
-#   It defines fuzz_scene, fuzz_obj, fuzz_png, fuzz_gl and the umbrella target glint_fuzzers.
+#   It defines fuzz_scene, fuzz_obj, fuzz_png, fuzz_gl, fuzz_gl_shaders and the umbrella target
+#   glint_fuzzers.
 # - otherwise (the ordinary build, tests on): registers the ctest tests, label `fuzz`, that build
 #   that clang configuration (fixture fuzz.build) and run each fuzzer for a bounded time over its
 #   committed seeds in fuzz/corpus/<target>/ and the crash regressions in fuzz/regressions/<target>/.
@@ -25,9 +26,12 @@ if(GLINT_FUZZ)
   # The GL fuzzer dlopens an OSMesa library. When the drop-in exists, an instrumented copy of it is
   # built from the same sources: as a plain shared library (no --no-undefined), whose sanitizer
   # and coverage symbols resolve against the fuzzer executable's runtimes when it is loaded.
-  add_executable(fuzz_gl gl_fuzzer.cpp)
-  target_link_libraries(fuzz_gl PRIVATE ${CMAKE_DL_LIBS} glint_warnings)
-  target_link_options(fuzz_gl PRIVATE -fsanitize=fuzzer)
+  # fuzz_gl: the GL 1.x calls; fuzz_gl_shaders: buffers, framebuffers, GLSL and the GL 3.x API.
+  foreach(t gl gl_shaders)
+    add_executable(fuzz_${t} ${t}_fuzzer.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE ${CMAKE_DL_LIBS} glint_warnings)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
   if(TARGET glint_gl)
     get_target_property(glSources glint_gl SOURCES)
     get_target_property(glIncludes glint_gl INCLUDE_DIRECTORIES)
@@ -41,10 +45,12 @@ if(GLINT_FUZZ)
     get_target_property(glLinks glint_gl LINK_LIBRARIES)
     list(FILTER glLinks EXCLUDE REGEX "no-undefined")
     target_link_libraries(glint_gl_fuzz PRIVATE ${glLinks})
-    target_compile_definitions(fuzz_gl PRIVATE GLINT_FUZZ_GL_LIBRARY="$<TARGET_FILE:glint_gl_fuzz>")
-    add_dependencies(fuzz_gl glint_gl_fuzz)
+    foreach(t gl gl_shaders)
+      target_compile_definitions(fuzz_${t} PRIVATE GLINT_FUZZ_GL_LIBRARY="$<TARGET_FILE:glint_gl_fuzz>")
+      add_dependencies(fuzz_${t} glint_gl_fuzz)
+    endforeach()
   endif()
-  add_dependencies(glint_fuzzers fuzz_gl)
+  add_dependencies(glint_fuzzers fuzz_gl fuzz_gl_shaders)
 
   # The drop-in's robustness probes (tests/robustness/gl_*.cpp) linked to the same instrumented
   # library, so `make test` runs them under ASan + UBSan at no extra build of glint (ctest
@@ -89,7 +95,7 @@ set_tests_properties(fuzz.build PROPERTIES FIXTURES_SETUP glint_fuzzers LABELS f
 
 set(fuzzTargets ${GLINT_FUZZ_TARGETS})
 if(TARGET glint_gl)
-  list(APPEND fuzzTargets gl)
+  list(APPEND fuzzTargets gl gl_shaders)
 endif()
 foreach(t ${fuzzTargets})
   add_test(NAME fuzz.${t}

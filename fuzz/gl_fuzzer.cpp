@@ -33,7 +33,11 @@
 #define GLINT_FUZZ_GL_LIBRARY ""
 #endif
 
+#include "gl_fuzz_common.h"
+
 namespace {
+
+using glint::fuzz::Reader;
 
 #define GLINT_FUZZ_GL_FUNCTIONS(X)                                                                              \
   X(OSMesaCreateContextExt) X(OSMesaMakeCurrent) X(OSMesaDestroyContext) X(glGetError) X(glFinish) X(glFlush)   \
@@ -67,14 +71,12 @@ struct Gl {
 
 Gl gl;
 
-// Calls a GL entry point when the library has it.
-#define CALL(name, ...) \
-  do {                  \
-    if (gl.name) gl.name(__VA_ARGS__); \
-  } while (0)
+// Calls a GL entry point when the library has it; the arguments (and the input bytes they read)
+// are evaluated either way, so an input means the same on a library that lacks the call.
+#define CALL(name, ...) glint::fuzz::call(gl.name __VA_OPT__(, ) __VA_ARGS__)
 
-constexpr int kMaxSide = 64;          // drawable and client images are at most this wide and high
-constexpr int kArrayVertices = 1024;  // client array draws use at most this many vertices
+using glint::fuzz::kArrayVertices;
+using glint::fuzz::kMaxSide;
 constexpr int kMaxOps = 512;
 
 // Enums the calls below take, so random picks hit valid values often.
@@ -115,91 +117,6 @@ constexpr GLenum kEnums[] = {
     GL_PERSPECTIVE_CORRECTION_HINT, GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT,
     GL_ACCUM_BUFFER_BIT, GL_ALL_ATTRIB_BITS, GL_FRONT_LEFT, GL_AUX0, GL_NONE,
 };
-
-// Reads arguments from the input; past its end every read is zero, so any input is a program.
-class Reader {
- public:
-  Reader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-  bool done() const { return pos_ >= size_; }
-  std::uint8_t byte() { return pos_ < size_ ? data_[pos_++] : 0; }
-  std::uint32_t u32() {
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= std::uint32_t(byte()) << (8 * i);
-    return v;
-  }
-  GLint anyInt() {
-    std::uint8_t s = byte();
-    switch (s % 8) {
-      case 0: return GLint(s >> 3) - 4;  // -4..27
-      case 1: {
-        constexpr GLint kHostile[] = {-1, 0, 1, std::numeric_limits<GLint>::min(), std::numeric_limits<GLint>::max(),
-                                      1 << 16, 1 << 20, 1 << 30, -(1 << 30), 65535, 4096, 16385};
-        return kHostile[(s >> 3) % (sizeof(kHostile) / sizeof(kHostile[0]))];
-      }
-      case 2: return GLint(enumeration());
-      case 3: return GLint(u32());
-      default: return GLint(byte());
-    }
-  }
-  GLsizei size() { return anyInt(); }
-  GLenum enumeration() {
-    std::uint8_t s = byte();
-    if (s < 224) return kEnums[(s | (std::uint32_t(byte()) << 8)) % (sizeof(kEnums) / sizeof(kEnums[0]))];
-    if (s < 240) return GLenum(byte()) | (GLenum(byte()) << 8);
-    return GLenum(u32());
-  }
-  GLfloat anyFloat() {
-    std::uint8_t s = byte();
-    switch (s % 6) {
-      case 0: {
-        constexpr float kHostile[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-                                      -std::numeric_limits<float>::infinity(), 1e30f, -1e30f, 0.0f, -0.0f, 1e-30f,
-                                      std::numeric_limits<float>::max(), std::numeric_limits<float>::denorm_min(),
-                                      -1.0f, 1.0f, 1e6f, -1e6f, 2e9f, 65536.0f};
-        return kHostile[(s >> 3) % (sizeof(kHostile) / sizeof(kHostile[0]))];
-      }
-      case 1: {
-        std::uint32_t bits = u32();
-        float f;
-        std::memcpy(&f, &bits, 4);
-        return f;
-      }
-      default: return (float(byte()) - 128.0f) / 32.0f;  // -4 .. 4 in steps of 1/32
-    }
-  }
-  // A side length for a client image: small, or negative (which the library must reject).
-  GLsizei side() {
-    std::uint8_t s = byte();
-    if (s >= 250) return -GLsizei(s - 249);
-    return GLsizei(s % (kMaxSide + 1));
-  }
-  // A vertex count or first index for client array draws: within the arrays, or negative.
-  GLint arrayCount() {
-    GLint v = GLint(byte()) | (GLint(byte()) << 8);
-    if (v >= 0xff00) return -GLint(v & 0xff) - 1;
-    return v % (kArrayVertices / 2);
-  }
-
- private:
-  const std::uint8_t* data_;
-  std::size_t size_;
-  std::size_t pos_ = 0;
-};
-
-void* openLibrary() {
-  const char* path = std::getenv("GLINT_FUZZ_GL_LIB");
-  if (path == nullptr || *path == '\0') path = GLINT_FUZZ_GL_LIBRARY;
-  if (*path == '\0') {
-    std::fprintf(stderr, "gl_fuzzer: no GL library: set GLINT_FUZZ_GL_LIB to an OSMesa library\n");
-    std::exit(1);
-  }
-  void* library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-  if (library == nullptr) {
-    std::fprintf(stderr, "gl_fuzzer: dlopen %s: %s\n", path, dlerror());
-    std::exit(1);
-  }
-  return library;
-}
 
 // Client memory every call may read or write; sized for the worst case the Reader allows.
 struct ClientMemory {
@@ -528,24 +445,20 @@ void runOp(Reader& in, ClientMemory& m) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  // Two workers exercise the threaded rasterizer without one thread per core per input.
-  setenv("GLINT_THREADS", "2", 0);
-  void* library = openLibrary();
+  void* library = glint::fuzz::openLibraryForFuzzing(GLINT_FUZZ_GL_LIBRARY, "gl_fuzzer");
 #define GLINT_FUZZ_LOAD(name) gl.name = reinterpret_cast<decltype(gl.name)>(dlsym(library, #name));
   GLINT_FUZZ_GL_FUNCTIONS(GLINT_FUZZ_LOAD)
 #undef GLINT_FUZZ_LOAD
-  if (!gl.OSMesaCreateContextExt || !gl.OSMesaMakeCurrent || !gl.OSMesaDestroyContext || !gl.glGetError) {
-    std::fprintf(stderr, "gl_fuzzer: the library lacks the OSMesa entry points\n");
-    std::exit(1);
-  }
+  glint::fuzz::requireOsmesa(gl.OSMesaCreateContextExt && gl.OSMesaMakeCurrent && gl.OSMesaDestroyContext && gl.glGetError,
+                             "gl_fuzzer");
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  Reader in(data, size);
+  Reader in(data, size, kEnums);
   std::uint8_t config = in.byte();
-  GLint depthBits = (config & 3) == 0 ? 0 : (config & 3) == 1 ? 16 : 24;
-  GLint stencilBits = config & 4 ? 8 : 0;
+  GLint depthBits = glint::fuzz::depthBitsOf(config);
+  GLint stencilBits = glint::fuzz::stencilBitsOf(config);
   GLint accumBits = config & 8 ? 16 : 0;
   int width = 1 + in.byte() % kMaxSide, height = 1 + in.byte() % kMaxSide;
   OSMesaContext context = gl.OSMesaCreateContextExt(OSMESA_RGBA, depthBits, stencilBits, accumBits, nullptr);
