@@ -49,6 +49,12 @@ enum class Op : uint8_t {
   // list[b..2b) = normalize(list[0..b)) for b >= 2 components: the Dot above, then 1 / sqrt,
   // then one multiply per component, rounding exactly like those instructions one by one.
   Normalize,
+  // Fused by translate.cpp from an FMul whose only reader follows it in the same block (the
+  // product rounds on its own first, so each rounds exactly like the two instructions):
+  //   FFma (above) for the FAdd of a product, and
+  FMulSub,   // dst = a * b - c
+  FSubMul,   // dst = c - a * b
+  FractMul,  // dst = fract(a * b) (the fract(sin(x) * k) of hash functions)
   // geometry and tessellation control stages: handed to execute()'s StageSink
   EmitVertex, EndPrimitive, Barrier,
 };

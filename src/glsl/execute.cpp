@@ -19,6 +19,8 @@
 #include <cstring>
 #include <vector>
 
+#include "texture/sample_blocks.h"
+
 namespace glint::glsl {
 namespace {
 
@@ -26,27 +28,45 @@ using simd::Float;
 using simd::Int;
 using simd::Mask;
 
+// floor(x) as IEEE 754 defines it (exact for every float; NaN stays NaN, -0 stays -0): one
+// vroundps on AVX, the scalar library's floor elsewhere, so both builds agree bit for bit.
+inline Float floorExact(Float x) {
+#if !defined(GLINT_SIMD_SCALAR) && defined(__AVX__)
+  return Float(simd::FloatLanes(__builtin_ia32_roundps256(x.v, 0x9)));  // toward -inf, no exceptions
+#else
+  return simd::map(x, [](float s) { return std::floor(s); });
+#endif
+}
+
+// The scalar library's sin / cos for the lanes of `x` outside `inRange`, `fast` for the others.
+[[gnu::noinline]] Float sinOrCosLibrary(Float x, Float fast, Mask inRange, bool cosine) {
+  const Float library = cosine ? simd::map(x, [](float s) { return std::cos(s); }) : simd::map(x, [](float s) { return std::sin(s); });
+  return simd::select(inRange, fast, library);
+}
+
 // sin / cos on all lanes at once: x = j pi/2 + r with r in [-pi/4, pi/4] (Cody-Waite: pi/2 in
 // three parts whose products with j < 2^16 are exact or nearly so), then Cephes' sinf / cosf
 // minimax polynomials on r, chosen and signed by the quadrant j mod 4. Absolute error below
 // 1e-7 for |x| <= 8192, growing to about 4e-7 at 65536 (the reduction's third part); lanes
-// beyond that (or NaN / inf) take the scalar library's value.
-Float sinOrCos(Float x, bool cosine) {
-  const Float j = simd::floor(x * 0.636619772f + 0.5f);
-  const Float r = ((x - j * 1.5703125f) - j * 4.837512969970703125e-4f) - j * 7.54978995489188216e-8f;
+// beyond that (or NaN / inf) take the scalar library's value. Inlined into the Sin / Cos loops
+// (a call per block spilled the vector registers); out-of-range lanes are zeroed first, so j
+// converts to int without the general conversion's clamps.
+[[gnu::always_inline]] inline Float sinOrCos(Float x, bool cosine) {
+  const Mask inRange = simd::lessEqual(simd::abs(x), Float(65536.0f));
+  const Float xr = simd::select(inRange, x, Float(0.0f));
+  const Float j = floorExact(xr * 0.636619772f + 0.5f);
+  const Float r = ((xr - j * 1.5703125f) - j * 4.837512969970703125e-4f) - j * 7.54978995489188216e-8f;
   const Float r2 = r * r;
   const Float sinR = r + r * r2 * (Float(-1.6666654611e-1f) + r2 * (Float(8.3321608736e-3f) + r2 * -1.9515295891e-4f));
   const Float cosR = Float(1.0f) - r2 * 0.5f +
                      r2 * r2 * (Float(4.166664568298827e-2f) + r2 * (Float(-1.388731625493765e-3f) + r2 * 2.443315711809948e-5f));
-  const Int quadrant = simd::toInt(j) + Int(cosine ? 1 : 0);
+  const Int quadrant = simd::toIntInRange(j) + Int(cosine ? 1 : 0);
   const Mask useCos = simd::equal(quadrant & Int(1), Int(1));
   const Mask negate = simd::equal(quadrant & Int(2), Int(2));
   Float v = simd::select(useCos, cosR, sinR);
   v = simd::select(negate, -v, v);
-  const Mask inRange = simd::lessEqual(simd::abs(x), Float(65536.0f));
-  if (simd::all(inRange)) return v;
-  const Float library = cosine ? simd::map(x, [](float s) { return std::cos(s); }) : simd::map(x, [](float s) { return std::sin(s); });
-  return simd::select(inRange, v, library);
+  if (simd::all(inRange)) [[likely]] return v;
+  return sinOrCosLibrary(x, v, inRange, cosine);
 }
 
 inline Int asInt(Float f) { return simd::bitcastToInt(f); }
@@ -229,9 +249,17 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
       case Op::FMul: each([&](uint32_t k) { return A(k) * B(k); }); break;
       case Op::FDiv: each([&](uint32_t k) { return A(k) / B(k); }); break;
       case Op::FNeg: each([&](uint32_t k) { return -A(k); }); break;
-      case Op::FMod: each([&](uint32_t k) { return A(k) - B(k) * simd::floor(A(k) / B(k)); }); break;
+      case Op::FMod: each([&](uint32_t k) { return A(k) - B(k) * floorExact(A(k) / B(k)); }); break;
       case Op::FRem: each([&](uint32_t k) { return map2(A(k), B(k), [](float a, float b) { return std::fmod(a, b); }); }); break;
       case Op::FFma: each([&](uint32_t k) { return A(k) * B(k) + C(k); }); break;
+      case Op::FMulSub: each([&](uint32_t k) { return A(k) * B(k) - C(k); }); break;
+      case Op::FSubMul: each([&](uint32_t k) { return C(k) - A(k) * B(k); }); break;
+      case Op::FractMul:
+        each([&](uint32_t k) {
+          const Float p = A(k) * B(k);
+          return p - floorExact(p);
+        });
+        break;
       case Op::FMin: each([&](uint32_t k) { return simd::min(A(k), B(k)); }); break;
       case Op::FMax: each([&](uint32_t k) { return simd::max(A(k), B(k)); }); break;
       case Op::FClamp: each([&](uint32_t k) { return simd::min(simd::max(A(k), B(k)), C(k)); }); break;
@@ -248,12 +276,12 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
         each([&](uint32_t k) { return simd::select(simd::greaterThan(A(k), Float(0.0f)), Float(1.0f),
                          simd::select(simd::lessThan(A(k), Float(0.0f)), Float(-1.0f), Float(0.0f))); });
         break;
-      case Op::Floor: each([&](uint32_t k) { return simd::floor(A(k)); }); break;
+      case Op::Floor: each([&](uint32_t k) { return floorExact(A(k)); }); break;
       case Op::Ceil: each([&](uint32_t k) { return simd::ceil(A(k)); }); break;
       case Op::Trunc: each([&](uint32_t k) { return trunc(A(k)); }); break;
       case Op::Round: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::round(s); }); }); break;
       case Op::RoundEven: each([&](uint32_t k) { return simd::map(A(k), [](float s) { return std::nearbyint(s); }); }); break;
-      case Op::Fract: each([&](uint32_t k) { return simd::fract(A(k)); }); break;
+      case Op::Fract: each([&](uint32_t k) { return A(k) - floorExact(A(k)); }); break;
       case Op::Sqrt: each([&](uint32_t k) { return simd::sqrt(A(k)); }); break;
       case Op::InverseSqrt: each([&](uint32_t k) { return Float(1.0f) / simd::sqrt(A(k)); }); break;
       case Op::Exp: each([&](uint32_t k) { return simd::exp(A(k)); }); break;
@@ -402,17 +430,27 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
       case Op::Fwidth: each([&](uint32_t k) { return simd::abs(simd::dFdx(A(k))) + simd::abs(simd::dFdy(A(k))); }); break;
       case Op::FwidthFine: each([&](uint32_t k) { return simd::abs(fineDx(A(k))) + simd::abs(fineDy(A(k))); }); break;
 
-      case Op::Gather:
+      case Op::Gather: {
+        const Float* index = r + size_t(in.a) * stride;
+        const int32_t last = int32_t(in.c) - 1;
+        // An index the same in every lane of every block (a uniform array indexed by a loop
+        // counter, the usual case) copies one register: one test per block, no lane loop.
+        const Int first(asInt(index[0])[0]);
+        bool uniform = true;
+        for (uint32_t k = 0; k < n; ++k) uniform = uniform && simd::all(simd::equal(asInt(index[k]), first));
+        if (uniform) {
+          const Float* src = r + size_t(in.b + uint32_t(std::clamp(first[0], 0, last))) * stride;
+          each([&](uint32_t k) { return src[k]; });
+          break;
+        }
         each([&](uint32_t k) {
-          const Int offset = simd::max(simd::min(asInt(A(k)), Int(int32_t(in.c) - 1)), Int(0));
-          // A uniform index (a loop counter, the usual case) reads one whole register.
-          const int32_t first = offset[0];
-          if (simd::all(simd::equal(offset, Int(first)))) return r[size_t(in.b + uint32_t(first)) * stride + k];
+          const Int offset = simd::max(simd::min(asInt(index[k]), Int(last)), Int(0));
           Float v;
           for (int i = 0; i < simd::kLanes; ++i) v.set(i, r[size_t(in.b + uint32_t(offset[i])) * stride + k][i]);
           return v;
         });
         break;
+      }
       case Op::Scatter:
         for (uint32_t k = 0; k < n; ++k) {
           const Int offset = simd::max(simd::min(asInt(A(k)), Int(int32_t(in.c) - 1)), Int(0));
@@ -423,6 +461,24 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
         break;
       case Op::Texture: {
         const TextureOp& t = x.textureOps[in.b];
+        const SlotBinding& slot = slots[t.slot];
+        if (Full && n > 1 && t.kind == TextureKind::Implicit && !t.shadow && !t.projective && t.dref == kNoReg && slot.texture &&
+            slot.texture->levelCount() > 0 && slot.texture->type() == t.dim) {
+          // A plain texture() over a whole span: one sampleBlocks call, which makes the
+          // texture's decisions (completeness, format path, level sizes) once for all blocks and
+          // returns exactly what sample() returns for each (SamplePrecision::Exact).
+          Vec3v coords[kMaxBlocks];
+          Vec4v texels[kMaxBlocks];
+          const int dims = std::min(coordinateCount(t.dim), t.coordCount);
+          for (uint32_t k = 0; k < n; ++k) {
+            coords[k] = Vec3v(Float(0.0f), Float(0.0f), Float(0.0f));
+            for (int i = 0; i < dims; ++i) coords[k][i] = r[size_t(t.coords[i]) * stride + k];
+          }
+          sampleBlocks(*slot.texture, slot.sampler, coords, Float(0.0f), texels, int(n), SamplePrecision::Exact);
+          for (int i = 0; i < t.resultCount && i < 4; ++i)
+            for (uint32_t k = 0; k < n; ++k) r[size_t(t.result[i]) * stride + k] = texels[k][i];
+          break;
+        }
         for (uint32_t k = 0; k < n; ++k) {
           // A block with no active lane keeps its registers; skip its (costly) lookups.
           if (!Full && simd::none(m[k])) continue;
@@ -450,18 +506,46 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
         break;
       }
       case Op::Dot: {
+        // The operand rows are decoded once per instruction, not once per block, and the usual
+        // lengths (2, 3, 4) are unrolled: the general loop reloads the list on every block.
         const Reg* list = x.lists.data() + in.a;
         const uint32_t count = in.b;
-        each([&](uint32_t k) {
-          Float v = r[size_t(list[0]) * stride + k] * r[size_t(list[count]) * stride + k];
-          for (uint32_t e = 1; e < count; ++e) v = r[size_t(list[e]) * stride + k] * r[size_t(list[count + e]) * stride + k] + v;
-          return v;
-        });
+        const Float* p[8];
+        if (count <= 4)
+          for (uint32_t e = 0; e < 2 * count; ++e) p[e] = r + size_t(list[e]) * stride;
+        switch (count) {
+          case 2: each([&](uint32_t k) { return p[1][k] * p[3][k] + p[0][k] * p[2][k]; }); break;
+          case 3: each([&](uint32_t k) { return p[2][k] * p[5][k] + (p[1][k] * p[4][k] + p[0][k] * p[3][k]); }); break;
+          case 4:
+            each([&](uint32_t k) { return p[3][k] * p[7][k] + (p[2][k] * p[6][k] + (p[1][k] * p[5][k] + p[0][k] * p[4][k])); });
+            break;
+          default:
+            each([&](uint32_t k) {
+              Float v = r[size_t(list[0]) * stride + k] * r[size_t(list[count]) * stride + k];
+              for (uint32_t e = 1; e < count; ++e) v = r[size_t(list[e]) * stride + k] * r[size_t(list[count + e]) * stride + k] + v;
+              return v;
+            });
+            break;
+        }
         break;
       }
       case Op::Normalize: {
         const Reg* list = x.lists.data() + in.a;
         const uint32_t count = in.b;
+        if (count == 3) {
+          // normalize(vec3), the common case, with the rows decoded once (as Dot above).
+          const Float *p0 = r + size_t(list[0]) * stride, *p1 = r + size_t(list[1]) * stride, *p2 = r + size_t(list[2]) * stride;
+          Float *d0 = r + size_t(list[3]) * stride, *d1 = r + size_t(list[4]) * stride, *d2 = r + size_t(list[5]) * stride;
+          for (uint32_t k = 0; k < n; ++k) {
+            const Float a0 = p0[k], a1 = p1[k], a2 = p2[k];
+            const Float inv = Float(1.0f) / simd::sqrt(a2 * a2 + (a1 * a1 + a0 * a0));
+            const Float o0 = a0 * inv, o1 = a1 * inv, o2 = a2 * inv;
+            d0[k] = Full ? o0 : simd::select(m[k], o0, d0[k]);
+            d1[k] = Full ? o1 : simd::select(m[k], o1, d1[k]);
+            d2[k] = Full ? o2 : simd::select(m[k], o2, d2[k]);
+          }
+          break;
+        }
         for (uint32_t k = 0; k < n; ++k) {
           const BlockRegs regs{r, stride, k};
           Float s = regs[list[0]] * regs[list[0]];
@@ -489,6 +573,12 @@ void runBlock(const Executable& x, const Block& block, Float* r, uint32_t fileSt
         break;
     }
   }
+}
+
+// d[k] = s[k] for the n blocks of a register: an inline copy (a phi copy is 16 blocks at most;
+// the library memmove GCC would turn the loop into costs more than the copy).
+[[gnu::optimize("no-tree-loop-distribute-patterns")]] inline void copyBlocks(Float* d, const Float* s, uint32_t n) {
+  for (uint32_t k = 0; k < n; ++k) d[k] = s[k];
 }
 
 }  // namespace
@@ -573,7 +663,7 @@ void execute(const Executable& x, Float* r, uint32_t stride, uint32_t n, const S
         const EdgeCopy& copy = x.edgeCopies[c];
         Float* d = r + size_t(copy.dst) * stride;
         const Float* s = r + size_t(copy.src) * stride;
-        if (all) std::copy_n(s, n, d);
+        if (all) copyBlocks(d, s, n);
         else for (uint32_t k = 0; k < n; ++k) d[k] = simd::select(lanes[k], s[k], d[k]);
       }
       Pending& target = state[e.target];
@@ -595,14 +685,16 @@ void execute(const Executable& x, Float* r, uint32_t stride, uint32_t n, const S
         break;
       case Terminator::CondBranch: {
         const Float* c = r + size_t(b.condition) * stride;
-        // A condition the same in every running lane sends all of them one way.
-        bool allTrue = true, allFalse = true;
+        // A condition the same in every running lane sends all of them one way. The lanes are
+        // reduced across blocks first, so the span pays two lane tests, not two per block.
+        Mask taken = Mask::none(), stay = Mask::none();
         for (uint32_t k = 0; k < n; ++k) {
           const Mask ck(asInt(c[k]));
           lanes[k] = m[k] & ck;
-          allTrue = allTrue && simd::none(m[k] & ~ck);
-          allFalse = allFalse && simd::none(lanes[k]);
+          taken |= lanes[k];
+          stay |= m[k] & ~ck;
         }
+        const bool allTrue = simd::none(stay), allFalse = simd::none(taken);
         if (!allFalse) follow(b.edges[0], full && allTrue);
         if (!allTrue) {
           for (uint32_t k = 0; k < n; ++k) lanes[k] = m[k] & ~Mask(asInt(c[k]));

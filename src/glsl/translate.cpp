@@ -102,6 +102,8 @@ std::string literalString(const uint32_t* w, uint32_t words) {
 
 uint32_t floatBits(float f) { return std::bit_cast<uint32_t>(f); }
 
+void fuseProducts(Executable& x);
+
 class Translator {
  public:
   Translator(const std::vector<uint32_t>& spirv, Executable& out) : words_(spirv), x_(out) {}
@@ -117,6 +119,7 @@ class Translator {
     collectGlobals();
     translateEntryPoint();
     x_.registerCount = nextReg_;
+    fuseProducts(x_);
   }
 
  private:
@@ -1402,6 +1405,121 @@ class Translator {
   std::unordered_map<uint32_t, Decorations> decorations_;
   std::map<std::pair<uint32_t, uint32_t>, Decorations> memberDecorations_;
 };
+
+// ---- fusing products into their one reader ---------------------------------------------------
+// An FMul whose result is read once, by an FAdd, FSub or Fract later in the same basic block
+// with neither factor rewritten in between, becomes part of that reader (FFma, FMulSub, FSubMul,
+// FractMul): one instruction, one register round trip and one dispatch fewer. The fused op
+// computes the product first and rounds it, so results are bit-identical to the pair's.
+
+// Registers read by anything but an ordinary operand, or written by more than one place: never
+// fused. Ordinary operand reads are counted in `reads`, definitions in `writes`.
+void countRegisterUse(const Executable& x, std::vector<uint32_t>& reads, std::vector<uint32_t>& writes, std::vector<uint8_t>& pinned) {
+  const size_t n = x.registerCount;
+  reads.assign(n, 0);
+  writes.assign(n, 0);
+  pinned.assign(n, 0);
+  auto pin = [&](Reg r) {
+    if (r < n) pinned[r] = 1;
+  };
+  auto pinRange = [&](Reg begin, size_t count) {
+    for (size_t i = 0; i < count; ++i) pin(Reg(begin + i));
+  };
+  auto read = [&](Reg r) {
+    if (r < n) ++reads[r];
+  };
+  for (const Instr& in : x.code) {
+    switch (in.op) {
+      case Op::Gather:
+        read(in.a);
+        pinRange(in.b, in.c);
+        ++writes[in.dst];
+        break;
+      case Op::Scatter:
+        read(in.a);
+        pin(in.dst);
+        pinRange(in.b, in.c);
+        break;
+      case Op::Texture: {
+        const TextureOp& t = x.textureOps[in.b];
+        for (Reg r : t.coords) pin(r);
+        for (Reg r : t.ddx) pin(r);
+        for (Reg r : t.ddy) pin(r);
+        pin(t.dref);
+        pin(t.lod);
+        for (Reg r : t.result) pin(r);
+        break;
+      }
+      case Op::Inverse4: for (int e = 0; e < 32; ++e) pin(x.lists[in.a + e]); break;
+      case Op::Dot: for (uint32_t e = 0; e < 2 * in.b; ++e) pin(x.lists[in.a + e]); ++writes[in.dst]; break;
+      case Op::Normalize: for (uint32_t e = 0; e < 2 * in.b; ++e) pin(x.lists[in.a + e]); break;
+      case Op::EmitVertex: case Op::EndPrimitive: case Op::Barrier: break;
+      default:
+        read(in.a);
+        read(in.b);
+        read(in.c);
+        if (in.dst < n) ++writes[in.dst];
+        break;
+    }
+  }
+  for (const EdgeCopy& c : x.edgeCopies) pin(c.src), pin(c.dst);
+  for (const EdgeCopy& c : x.initCopies) pin(c.src), pin(c.dst);
+  for (const Block& b : x.blocks) pin(b.condition);
+  for (auto [begin, end] : x.clearRanges) pinRange(begin, end - begin);
+  for (const auto* list : {&x.inputs, &x.outputs})
+    for (const InterfaceVar& v : *list)
+      pinRange(v.base, v.vertices > 0 ? size_t(v.vertices) * std::max<size_t>(v.stride, v.kinds.size()) : v.kinds.size());
+}
+
+void fuseProducts(Executable& x) {
+  for (const Instr& in : x.code)
+    if (in.op == Op::EmitVertex || in.op == Op::Barrier) return;  // they read the whole file
+  std::vector<uint32_t> reads, writes;
+  std::vector<uint8_t> pinned;
+  countRegisterUse(x, reads, writes, pinned);
+  std::vector<uint8_t> dead(x.code.size(), 0);
+  // How far a product may travel to its reader (a bound on the scan, not on correctness).
+  constexpr uint32_t kReach = 24;
+  for (const Block& b : x.blocks) {
+    for (uint32_t i = b.begin; i < b.end; ++i) {
+      const Instr mul = x.code[i];
+      if (mul.op != Op::FMul || mul.dst >= reads.size() || reads[mul.dst] != 1 || writes[mul.dst] != 1 || pinned[mul.dst]) continue;
+      for (uint32_t j = i + 1; j < b.end && j <= i + kReach; ++j) {
+        Instr& use = x.code[j];
+        const bool readsProduct = use.a == mul.dst || use.b == mul.dst || use.c == mul.dst;
+        if (readsProduct) {
+          const Reg other = use.a == mul.dst ? use.b : use.a;
+          if (use.op == Op::FAdd) use = Instr{Op::FFma, use.dst, mul.a, mul.b, other};
+          else if (use.op == Op::FSub && use.a == mul.dst) use = Instr{Op::FMulSub, use.dst, mul.a, mul.b, use.b};
+          else if (use.op == Op::FSub) use = Instr{Op::FSubMul, use.dst, mul.a, mul.b, use.a};
+          else if (use.op == Op::Fract) use = Instr{Op::FractMul, use.dst, mul.a, mul.b, kNoReg};
+          else break;
+          dead[i] = 1;
+          break;
+        }
+        // The factors must still hold their values at the reader: stop at any write to them,
+        // and at instructions that write registers other than dst.
+        const Op op = use.op;
+        if (op == Op::Scatter || op == Op::Texture || op == Op::Inverse4 || op == Op::Normalize) break;
+        if (use.dst == mul.a || use.dst == mul.b) break;
+      }
+    }
+  }
+  // Drop the fused products; newIndex[i] is where old instruction i (or the next kept one) went.
+  std::vector<Instr> code;
+  std::vector<uint32_t> newIndex(x.code.size() + 1);
+  code.reserve(x.code.size());
+  for (size_t i = 0; i < x.code.size(); ++i) {
+    newIndex[i] = uint32_t(code.size());
+    if (!dead[i]) code.push_back(x.code[i]);
+  }
+  newIndex[x.code.size()] = uint32_t(code.size());
+  for (Block& b : x.blocks) {
+    b.begin = newIndex[b.begin];
+    b.end = newIndex[b.end];
+  }
+  x.code = std::move(code);
+}
 
 }  // namespace
 
