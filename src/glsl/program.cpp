@@ -190,12 +190,22 @@ class GlslFragmentShader final : public FragmentShader {
     const uint32_t stride = n == 1 ? 1 : kMaxBlocks;
     Float* r = registersFor(s_, stride, n);
     auto at = [&](Reg g, uint32_t k) -> Float& { return r[size_t(g) * stride + k]; };
+    // Varyings link by link, each over the span's blocks (the link's kind and slot decoded
+    // once per span); float varyings without a back colour are plain copies.
+    for (const Link& l : s_.inputs) {
+      Float* d = r + size_t(l.reg) * stride;
+      if (l.kind == ScalarKind::Float && (!s_.twoSidedColor || l.backSlot < 0)) {
+        for (uint32_t k = 0; k < n; ++k) d[k] = in[k].varyings[l.slot];
+        continue;
+      }
+      for (uint32_t k = 0; k < n; ++k) {
+        // GL 2.1 section 2.15.3 (VERTEX_PROGRAM_TWO_SIDE): back-facing primitives read the back colours.
+        const bool back = s_.twoSidedColor && !in[k].frontFacing;
+        d[k] = toRegister(in[k].varyings[back && l.backSlot >= 0 ? l.backSlot : l.slot], l.kind);
+      }
+    }
     for (uint32_t k = 0; k < n; ++k) {
       const FragmentInput& f = in[k];
-      // GL 2.1 section 2.15.3 (VERTEX_PROGRAM_TWO_SIDE): back-facing primitives read the back colours.
-      const bool back = s_.twoSidedColor && !f.frontFacing;
-      for (const Link& l : s_.inputs)
-        at(l.reg, k) = toRegister(f.varyings[back && l.backSlot >= 0 ? l.backSlot : l.slot], l.kind);
       if (fragCoord_)
         for (int i = 0; i < 4; ++i) at(fragCoord_->base + i, k) = f.fragCoord[i];
       if (frontFacing_) at(frontFacing_->base, k) = simd::bitcastToFloat(Int(f.frontFacing ? -1 : 0));
@@ -210,8 +220,16 @@ class GlslFragmentShader final : public FragmentShader {
     simd::Mask initial[kMaxBlocks], killed[kMaxBlocks];
     std::fill_n(initial, n, simd::Mask::all());
     execute(s_.exe, r, stride, n, s_.slots.data(), initial, killed);
+    for (const Link& l : s_.outputs) {
+      const Float* v = r + size_t(l.reg) * stride;
+      const int color = l.slot / 4, component = l.slot % 4;
+      if (l.kind == ScalarKind::Float) {
+        for (uint32_t k = 0; k < n; ++k) out[k].color[color][component] = v[k];
+      } else {
+        for (uint32_t k = 0; k < n; ++k) out[k].color[color][component] = fromRegister(v[k], l.kind);
+      }
+    }
     for (uint32_t k = 0; k < n; ++k) {
-      for (const Link& l : s_.outputs) out[k].color[l.slot / 4][l.slot % 4] = fromRegister(at(l.reg, k), l.kind);
       if (depth_) out[k].depth = at(depth_->base, k);
       if (s_.exe.usesDiscard) out[k].discard(killed[k]);
     }
