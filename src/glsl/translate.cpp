@@ -1409,7 +1409,8 @@ class Translator {
 // ---- fusing products into their one reader ---------------------------------------------------
 // An FMul whose result is read once, by an FAdd, FSub or Fract later in the same basic block
 // with neither factor rewritten in between, becomes part of that reader (FFma, FMulSub, FSubMul,
-// FractMul): one instruction, one register round trip and one dispatch fewer. The fused op
+// FractMul; the addend of an FFma: a two-component Dot): one instruction, one register round
+// trip and one dispatch fewer. The fused op
 // computes the product first and rounds it, so results are bit-identical to the pair's.
 
 // Registers read by anything but an ordinary operand, or written by more than one place: never
@@ -1493,7 +1494,16 @@ void fuseProducts(Executable& x) {
           else if (use.op == Op::FSub && use.a == mul.dst) use = Instr{Op::FMulSub, use.dst, mul.a, mul.b, use.b};
           else if (use.op == Op::FSub) use = Instr{Op::FSubMul, use.dst, mul.a, mul.b, use.a};
           else if (use.op == Op::Fract) use = Instr{Op::FractMul, use.dst, mul.a, mul.b, kNoReg};
-          else break;
+          else if (use.op == Op::FFma && use.c == mul.dst && use.a != mul.dst && use.b != mul.dst) {
+            // a b + (x y) is a two-component Dot of (x, a) and (y, b): Dot adds the second
+            // product to the first, each rounded, exactly as this pair does.
+            const Reg list = Reg(x.lists.size());
+            for (Reg r : {mul.a, use.a, mul.b, use.b}) {
+              x.lists.push_back(r);
+              if (r < pinned.size()) pinned[r] = 1;
+            }
+            use = Instr{Op::Dot, use.dst, list, 2, kNoReg};
+          } else break;
           dead[i] = 1;
           break;
         }

@@ -96,6 +96,32 @@ void main() {
   }
 }
 
+// a b + c d: the first product folds into the sum (FFma), the second into that FFma (a Dot of
+// two components), rounding like the three instructions.
+TEST(GlslFusedOps, SumOfTwoProductsIsATwoComponentDot) {
+  const glsl::Executable x = translateFragment(R"(#version 400 core
+in vec4 v;
+out vec4 c;
+void main() {
+  precise float s = v.x * v.y + v.z * v.w;
+  c = vec4(s, 0.0, 0.0, 1.0);
+}
+)");
+  EXPECT_EQ(countOps(x, glsl::Op::Dot), 1u);
+  EXPECT_EQ(countOps(x, glsl::Op::FMul) + countOps(x, glsl::Op::FFma) + countOps(x, glsl::Op::FAdd), 0u);
+  std::vector<Float> r = oneBlockFile(x);
+  const glsl::InterfaceVar* in = findVar(x.inputs, "v");
+  const glsl::InterfaceVar* out = findVar(x.outputs, "c");
+  ASSERT_TRUE(in && out);
+  glsl::execute(x, r.data(), nullptr, Mask::all());
+  for (int lane = 0; lane < simd::kLanes; ++lane) {
+    float v[4];
+    for (int i = 0; i < 4; ++i) v[i] = r[in->base + glsl::Reg(i)][lane];
+    volatile float p = v[0] * v[1], q = v[2] * v[3];
+    EXPECT_TRUE(sameBits(r[out->base][lane], p + q)) << "lane " << lane;
+  }
+}
+
 TEST(GlslFusedOps, ProductReadTwiceStaysAMultiply) {
   const glsl::Executable x = translateFragment(R"(#version 400 core
 in vec4 v;
