@@ -90,6 +90,21 @@ struct ActiveUniform {
   int arraySize = 1;  // elements
   TextureType samplerType = TextureType::k2D;  // samplers
   bool shadow = false;
+  // Members of a uniform block: the block (an index into Program::uniformBlocks()) and the
+  // member's place in the block's buffer in bytes (GL 3.1 section 2.11.4); -1 / false for
+  // uniforms of the default block. Strides are 0 for non-arrays / non-matrices in a block.
+  int block = -1;
+  int offset = -1, arrayStride = -1, matrixStride = -1;
+  bool rowMajor = false;
+};
+
+// An active uniform block (glGetActiveUniformBlockiv): "B", or "B[i]" for each element of an
+// array of blocks. Its members are the activeUniforms() with this block's index.
+struct ActiveUniformBlock {
+  std::string name;
+  int binding = -1;  // layout(binding = N) (GLSL 4.20), else -1
+  int dataSize = 0;  // bytes (std140; shared and packed blocks use std140 too)
+  uint32_t stages = 0;  // bit (1 << int(Stage)) per stage that reads the block
 };
 
 // An active vertex attribute (glGetActiveAttrib) and the location the program reads it from.
@@ -143,6 +158,12 @@ class Program {
   // Every active uniform of every stage (samplers included), each name once.
   std::vector<ActiveUniform> activeUniforms() const;
   std::vector<ActiveAttribute> activeAttributes() const;
+  // Uniform blocks of every stage, merged by name, vertex stage's first.
+  std::vector<ActiveUniformBlock> uniformBlocks() const;
+  // Loads the members of uniform block `block` (an index into uniformBlocks()) from `data`, a
+  // buffer laid out as the members' offsets and strides say; bytes past its end read as 0. Like
+  // setUniform, only while no draw with the program is queued.
+  void setUniformBlock(int block, std::span<const uint8_t> data);
   // The texture unit a sampler uniform ("tex", "texs[1]") reads; -1 when no such sampler.
   int samplerUnit(std::string_view name) const;
   // Two-sided colour (GL's VERTEX_PROGRAM_TWO_SIDE): when on, back-facing fragments read the
@@ -173,6 +194,7 @@ class Program {
   struct Impl;
 
  private:
+  int programBlockIndex(std::string_view name) const;
   explicit Program(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
@@ -251,7 +252,7 @@ void pointerCommand(F&& f) {
 std::shared_ptr<BufferObject>* bufferBinding(GlContext& c, GLenum target) {
   if (target == GL_ARRAY_BUFFER) return &c.client.arrays.arrayBuffer;
   if (target == GL_ELEMENT_ARRAY_BUFFER) return &c.client.arrays.elementArrayBuffer;
-  return nullptr;
+  return extraBufferBinding(c, target);
 }
 
 }  // namespace
@@ -502,6 +503,7 @@ GLINT_GL_API void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint* buffers) {
       for (ClientArray* arr : {&a.vertex, &a.normal, &a.color, &a.secondaryColor, &a.fogCoord, &a.index, &a.edgeFlag})
         unbind(arr->buffer);
       for (auto& t : a.texCoord) unbind(t.buffer);
+      unbindDeletedBuffer(c, it->second.get());
       c.shared->buffers.erase(it);
     }
   });

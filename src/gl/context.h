@@ -557,6 +557,8 @@ struct GlContext {
   std::shared_ptr<void> fixedFunctionPrivate;
   // Shader and program objects, generic vertex attributes (shader_state.h).
   std::shared_ptr<void> shaderPrivate;
+  // GL 3.x buffer bindings (uniform, copy, transform feedback) and uniform-block state (buffer_state.h).
+  std::shared_ptr<void> bufferPrivate;
 
   // -- occlusion queries (GL 1.5 section 4.1.6A, queries.cpp); query objects are per context.
   struct QueryObject {

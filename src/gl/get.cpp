@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
@@ -292,6 +293,7 @@ void getValues(GLenum pname, T* out, Convert convert) {
     Values r;
     if (!queryState(c, pname, r)) {
       r.n = queryShaderState(c, pname, r.v);  // GL 2.x shader state and limits (shader_draw.cpp)
+      if (r.n == 0) r.n = queryBufferState(c, pname, r.v);  // GL 3.x buffer bindings (uniform_buffers.cpp)
       if (r.n == 0) return setError(c, GL_INVALID_ENUM);
     }
     for (int i = 0; i < r.n; ++i) out[i] = convert(r.v[i], r.kind);
@@ -310,6 +312,21 @@ GLINT_GL_API void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
   getValues(pname, params, [](double v, Kind k) -> GLint {
     if (k == Kind::Normalized) return integerFromNormalized(float(v));
     return GLint(std::clamp(std::llround(v), (long long)INT32_MIN, (long long)UINT32_MAX));
+  });
+}
+// GL 3.2 section 6.1.2: the integer state at 64 bits, plus the pnames only 64 bits can hold.
+GLINT_GL_API void GLAPIENTRY glGetInteger64v(GLenum pname, GLint64* params) {
+  if (GLint64 wide = 0; pname == GL_MAX_SERVER_WAIT_TIMEOUT || pname == GL_TIMESTAMP) {
+    immediate([&](GlContext& c) {
+      if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
+      wide = queryInteger64State(c, pname);
+      *params = wide;
+    });
+    return;
+  }
+  getValues(pname, params, [](double v, Kind k) -> GLint64 {
+    if (k == Kind::Normalized) return integerFromNormalized(float(v));
+    return GLint64(std::llround(std::clamp(v, -9.2e18, 9.2e18)));
   });
 }
 GLINT_GL_API void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat* params) {

@@ -73,10 +73,10 @@ void recordGenericVertex(GlContext& c) {
 bool genericArrayZeroEnabled(const GlContext& c) {
   const ShaderState* s = shaderStateIfAny(c);
   if (!s || !s->current) return false;
+  // GL 3.1 core (appendix E.2.2) drops the "array 0 provides the vertices" rule: a draw makes
+  // its vertices even with no array enabled (the shader reads gl_VertexID, uniforms, blocks).
   if (s->coreMajor == 0) return s->generic[0].enabled;
-  for (const GenericArray& a : s->generic)
-    if (a.enabled) return true;
-  return false;
+  return true;
 }
 
 namespace {

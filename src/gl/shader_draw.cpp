@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 
@@ -142,6 +143,7 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   }
   updateBuiltinUniforms(c, p);
   bindSamplers(c, p);
+  updateUniformBlocks(c, p);
   if (p.program->twoSidedColor() != s->vertexProgramTwoSide) {
     settleProgram(c, p);
     p.program->setTwoSidedColor(s->vertexProgramTwoSide);

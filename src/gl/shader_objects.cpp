@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 
@@ -83,6 +84,8 @@ glsl::Stage stageOf(GLenum type) {
   }
 }
 
+}  // namespace
+
 // GL 2.1 section 2.15: a name of the wrong kind is INVALID_OPERATION, an unknown one
 // INVALID_VALUE.
 ShaderObject* findShader(GlContext& c, GLuint name) {
@@ -149,6 +152,8 @@ void copyString(const std::string& s, GLsizei bufSize, GLsizei* length, GLchar* 
   }
   if (length) *length = n;
 }
+
+namespace {
 
 void linkProgram(GlContext& c, ProgramObject& p) {
   ShaderState& s = shaderState(c);
@@ -287,6 +292,7 @@ void linkProgram(GlContext& c, ProgramObject& p) {
       }
       continue;
     }
+    if (u.block >= 0) continue;  // uniform-block members have no location (GL 3.1 section 2.11.4)
     for (int e = 0; e < u.arraySize; ++e)
       p.locations.push_back({u.arraySize > 1 ? u.name + "[" + std::to_string(e) + "]" : u.name, u, e});
   }
@@ -431,7 +437,8 @@ void getProgramiv(GlContext& c, GLuint name, GLenum pname, GLint* params) {
       *params = p->linked ? GLint(maxNameLength(p->uniforms, [](const glsl::ActiveUniform& u) { return reportedName(u); })) : 0;
       break;
     default:
-      if (!stageLayoutQuery(c, *p, pname, params)) setError(c, GL_INVALID_ENUM);
+      if (!stageLayoutQuery(c, *p, pname, params) && !uniformBlockProgramQuery(c, *p, pname, params))
+        setError(c, GL_INVALID_ENUM);
   }
 }
 

@@ -132,6 +132,15 @@ ShaderState& shaderState(GlContext& c);
 // Null when no shader entry point was ever called.
 inline ShaderState* shaderStateIfAny(const GlContext& c) { return static_cast<ShaderState*>(c.shaderPrivate.get()); }
 
+// shader_objects.cpp: the program named `name`, or null after recording GL 2.1 section 2.15's
+// error (INVALID_OPERATION for a shader's name, INVALID_VALUE for an unknown one).
+ProgramObject* findProgram(GlContext& c, GLuint name);
+// The GL type enum of an active uniform, and its reported name (arrays with "[0]").
+GLenum uniformGlType(const glsl::ActiveUniform& u);
+std::string reportedName(const glsl::ActiveUniform& u);
+// Copies `s` into a GL string out-parameter (at most bufSize - 1 characters and a NUL).
+void copyString(const std::string& s, GLsizei bufSize, GLsizei* length, GLchar* out);
+
 // Before a change to `p`'s uniforms or executable: waits for queued draws that read it.
 void settleProgram(GlContext& c, ProgramObject& p);
 

@@ -127,6 +127,19 @@ struct UniformVar {
   uint32_t count;    // array elements (1 for non-arrays)
   ScalarKind kind;
   uint32_t columns = 1;  // matrices: columns (size / columns scalars each)
+  // Members of a uniform block (GL 3.1 section 2.11.4): the block (index into
+  // Executable::uniformBlocks) and where element 0 lies in the block's buffer, in bytes; -1 and 0
+  // for default-block uniforms.
+  int block = -1;
+  uint32_t blockOffset = 0, arrayStride = 0, matrixStride = 0;
+  bool rowMajor = false;
+};
+
+// A uniform block of one stage ("B", or "B[1]" for an element of an array of blocks).
+struct UniformBlockVar {
+  std::string name;
+  int binding = -1;       // layout(binding = N), else -1
+  uint32_t dataSize = 0;  // bytes of buffer the block reads (std140 size when no Offset decorations)
 };
 
 struct SamplerVar {
@@ -149,6 +162,7 @@ struct Executable {
   Reg uniformBase = 0;
   std::vector<uint32_t> uniformValues;
   std::vector<UniformVar> uniforms;
+  std::vector<UniformBlockVar> uniformBlocks;
   std::vector<SamplerVar> samplers;
   // Register ranges cleared before every run (outputs, private and function variables), and the
   // initializer copies done after clearing.

@@ -1073,6 +1073,62 @@ bool Program::getUniform(std::string_view name, std::span<int32_t> values) const
   return readUniform(*impl_, stages, name, values);
 }
 
+std::vector<ActiveUniformBlock> Program::uniformBlocks() const {
+  std::vector<ActiveUniformBlock> list;
+  const Executable* stages[5] = {&impl_->vs.exe, &impl_->fs.exe, &impl_->tcs.exe, &impl_->tes.exe, &impl_->gs.exe};
+  const Stage kinds[5] = {Stage::Vertex, Stage::Fragment, Stage::TessControl, Stage::TessEvaluation, Stage::Geometry};
+  for (int s = 0; s < 5; ++s)
+    for (const UniformBlockVar& b : stages[s]->uniformBlocks) {
+      auto it = std::find_if(list.begin(), list.end(), [&](const ActiveUniformBlock& a) { return a.name == b.name; });
+      if (it == list.end()) {
+        list.push_back(ActiveUniformBlock{b.name, b.binding, int(b.dataSize), 0});
+        it = list.end() - 1;
+      }
+      it->dataSize = std::max(it->dataSize, int(b.dataSize));
+      if (it->binding < 0) it->binding = b.binding;
+      it->stages |= 1u << int(kinds[s]);
+    }
+  return list;
+}
+
+int Program::programBlockIndex(std::string_view name) const {
+  const std::vector<ActiveUniformBlock> blocks = uniformBlocks();
+  for (size_t i = 0; i < blocks.size(); ++i)
+    if (blocks[i].name == name) return int(i);
+  return -1;
+}
+
+void Program::setUniformBlock(int block, std::span<const uint8_t> data) {
+  const std::vector<ActiveUniformBlock> blocks = uniformBlocks();
+  if (block < 0 || size_t(block) >= blocks.size()) return;
+  auto word = [&](size_t at) {
+    uint32_t w = 0;
+    if (at + 4 <= data.size()) std::memcpy(&w, data.data() + at, 4);
+    return w;
+  };
+  for (StageState* s : impl_->stages()) {
+    Executable& x = s->exe;
+    bool changed = false;
+    for (const UniformVar& u : x.uniforms) {
+      if (u.block < 0 || x.uniformBlocks[size_t(u.block)].name != blocks[size_t(block)].name) continue;
+      const uint32_t rows = u.size / u.columns;
+      for (uint32_t e = 0; e < u.count; ++e)
+        for (uint32_t col = 0; col < u.columns; ++col)
+          for (uint32_t row = 0; row < rows; ++row) {
+            // Column-major registers; a row-major matrix stores each row as one vector.
+            size_t at = size_t(u.blockOffset) + size_t(e) * u.arrayStride;
+            if (u.columns > 1) at += u.rowMajor ? size_t(row) * u.matrixStride + 4 * col : size_t(col) * u.matrixStride + 4 * row;
+            else at += 4 * row;
+            uint32_t bits = word(at);
+            if (u.kind == ScalarKind::Bool) bits = bits != 0 ? 0xffffffffu : 0u;
+            x.uniformValues[u.offset + e * u.size + col * rows + row] = bits;
+          }
+      changed = true;
+    }
+    if (changed) ++s->version;
+  }
+}
+
 std::vector<ActiveUniform> Program::activeUniforms() const {
   std::vector<ActiveUniform> list;
   auto known = [&](const std::string& name) {
@@ -1090,6 +1146,13 @@ std::vector<ActiveUniform> Program::activeUniforms() const {
       a.columns = int(u.columns);
       a.rows = int(u.size / u.columns);
       a.arraySize = int(u.count);
+      if (u.block >= 0) {
+        a.block = programBlockIndex(x->uniformBlocks[size_t(u.block)].name);
+        a.offset = int(u.blockOffset);
+        a.arrayStride = int(u.arrayStride);
+        a.matrixStride = int(u.matrixStride);
+        a.rowMajor = u.rowMajor;
+      }
       list.push_back(a);
     }
     // Sampler arrays are one slot per element: report "texs" once with its size.

@@ -42,7 +42,25 @@ struct Decorations {
   int location = -1, binding = -1;
   bool flat = false, noPerspective = false, block = false;
   bool patch = false;
+  // Uniform-block layout (explicit std140 blocks carry these; shared and packed blocks do not).
+  int offset = -1, arrayStride = -1, matrixStride = -1;
+  bool rowMajor = false;
 };
+
+// Where a value lies in a uniform block's buffer: its base alignment and size in bytes.
+struct BufferLayout {
+  uint32_t align = 4, size = 4;
+};
+
+// Where a uniform leaf lies in its block's buffer (block < 0: the default block).
+struct BufferPlace {
+  int block = -1;
+  uint32_t offset = 0;
+  bool rowMajor = false;
+  int matrixStride = -1;
+};
+
+uint32_t roundUp(uint32_t v, uint32_t to) { return (v + to - 1) / to * to; }
 
 struct Val {
   std::vector<Reg> regs;
@@ -259,6 +277,10 @@ class Translator {
       case spv::DecorationNoPerspective: d.noPerspective = true; break;
       case spv::DecorationBlock: case spv::DecorationBufferBlock: d.block = true; break;
       case spv::DecorationPatch: d.patch = true; break;
+      case spv::DecorationOffset: d.offset = int(in[at + 1]); break;
+      case spv::DecorationArrayStride: d.arrayStride = int(in[at + 1]); break;
+      case spv::DecorationMatrixStride: d.matrixStride = int(in[at + 1]); break;
+      case spv::DecorationRowMajor: d.rowMajor = true; break;
       default: break;
     }
   }
@@ -374,19 +396,75 @@ class Translator {
     x_.samplers.push_back(s);
   }
 
-  void enumerateUniforms(uint32_t t, const std::string& name, uint32_t offset) {
+  // The std140 layout (GL 3.1 section 2.11.4, "Standard Uniform Block Layout") of type `t`,
+  // with the module's Offset / ArrayStride decorations where it has them. Shared and packed
+  // blocks are laid out as std140 too (as Mesa does), so every block has one layout.
+  BufferLayout bufferLayout(uint32_t t, bool rowMajor) const {
+    const Type& ty = type(t);
+    switch (ty.op) {
+      case spv::OpTypeVector: return {ty.count == 2 ? 8u : 16u, 4 * ty.count};
+      case spv::OpTypeMatrix: return {16u, 16u * (rowMajor ? type(ty.elem).count : ty.count)};
+      case spv::OpTypeArray: return {std::max(bufferLayout(ty.elem, rowMajor).align, 16u), ty.count * arrayStride(t, rowMajor)};
+      case spv::OpTypeStruct: {
+        uint32_t align = 16, end = 0;
+        for (uint32_t m = 0; m < ty.members.size(); ++m) {
+          const BufferLayout ml = bufferLayout(ty.members[m], memberRowMajor(t, m));
+          end = memberBufferOffset(t, m) + ml.size;
+          align = std::max(align, ml.align);
+        }
+        return {align, roundUp(end, align)};
+      }
+      default: return {4u, 4u};
+    }
+  }
+  uint32_t arrayStride(uint32_t arrayType, bool rowMajor) const {
+    auto it = decorations_.find(arrayType);
+    if (it != decorations_.end() && it->second.arrayStride >= 0) return uint32_t(it->second.arrayStride);
+    const BufferLayout e = bufferLayout(type(arrayType).elem, rowMajor);
+    return roundUp(e.size, std::max(e.align, 16u));
+  }
+  bool memberRowMajor(uint32_t structType, uint32_t m) const {
+    auto it = memberDecorations_.find({structType, m});
+    return it != memberDecorations_.end() && it->second.rowMajor;
+  }
+  uint32_t memberBufferOffset(uint32_t structType, uint32_t member) const {
+    const Type& ty = type(structType);
+    uint32_t offset = 0;
+    for (uint32_t m = 0; m <= member; ++m) {
+      auto it = memberDecorations_.find({structType, m});
+      const BufferLayout ml = bufferLayout(ty.members[m], memberRowMajor(structType, m));
+      const uint32_t at = it != memberDecorations_.end() && it->second.offset >= 0 ? uint32_t(it->second.offset) : roundUp(offset, ml.align);
+      if (m == member) return at;
+      offset = at + ml.size;
+    }
+    return offset;
+  }
+
+  void enumerateUniforms(uint32_t t, const std::string& name, uint32_t offset, BufferPlace place = {}) {
     const Type& ty = type(t);
     if (ty.op == spv::OpTypeStruct) {
       for (uint32_t m = 0; m < ty.members.size(); ++m) {
         auto it = memberNames_.find({t, m});
         const std::string member = it != memberNames_.end() ? it->second : std::to_string(m);
-        enumerateUniforms(ty.members[m], name.empty() ? member : name + "." + member, offset + memberOffset(t, m));
+        BufferPlace mp = place;
+        if (place.block >= 0) {
+          auto md = memberDecorations_.find({t, m});
+          mp.offset = place.offset + memberBufferOffset(t, m);
+          mp.rowMajor = memberRowMajor(t, m);
+          mp.matrixStride = md != memberDecorations_.end() ? md->second.matrixStride : -1;
+        }
+        enumerateUniforms(ty.members[m], name.empty() ? member : name + "." + member, offset + memberOffset(t, m), mp);
       }
       return;
     }
     if (ty.op == spv::OpTypeArray && type(ty.elem).op == spv::OpTypeStruct) {
       const uint32_t es = sizeOf(ty.elem);
-      for (uint32_t i = 0; i < ty.count; ++i) enumerateUniforms(ty.elem, name + "[" + std::to_string(i) + "]", offset + i * es);
+      const uint32_t stride = place.block >= 0 ? arrayStride(t, place.rowMajor) : 0;
+      for (uint32_t i = 0; i < ty.count; ++i) {
+        BufferPlace ep = place;
+        ep.offset = place.offset + i * stride;
+        enumerateUniforms(ty.elem, name + "[" + std::to_string(i) + "]", offset + i * es, ep);
+      }
       return;
     }
     UniformVar u;
@@ -399,7 +477,42 @@ class Translator {
     u.kind = kinds.empty() ? ScalarKind::Float : kinds[0];
     const Type& leaf = ty.op == spv::OpTypeArray ? type(ty.elem) : ty;
     if (leaf.op == spv::OpTypeMatrix) u.columns = leaf.count;
+    if (place.block >= 0) {
+      u.block = place.block;
+      u.blockOffset = place.offset;
+      u.arrayStride = ty.op == spv::OpTypeArray ? arrayStride(t, place.rowMajor) : 0;
+      if (leaf.op == spv::OpTypeMatrix) {
+        u.rowMajor = place.rowMajor;
+        u.matrixStride = place.matrixStride >= 0 ? uint32_t(place.matrixStride) : 16u;
+      }
+    }
     x_.uniforms.push_back(u);
+  }
+
+  // A uniform block variable (or an array of them, GLSL 1.50 section 4.3.7): one
+  // Executable::uniformBlocks entry per element, its members named "Block.member" (or "member"
+  // without an instance name), as GL names them for every element.
+  void defineUniformBlock(uint32_t varId, uint32_t varType, uint32_t offset) {
+    const Type& ty = type(varType);
+    const bool array = ty.op == spv::OpTypeArray;
+    const uint32_t blockType = array ? ty.elem : varType;
+    const std::string blockName = names_.count(blockType) ? names_[blockType] : std::string();
+    const bool instanceNamed = names_.count(varId) && !names_[varId].empty();
+    const std::string prefix = instanceNamed ? blockName : std::string();
+    const Decorations& d = decorations_[varId];
+    const uint32_t elements = array ? ty.count : 1;
+    for (uint32_t i = 0; i < elements; ++i) {
+      UniformBlockVar b;
+      b.name = array ? blockName + "[" + std::to_string(i) + "]" : blockName;
+      // glslang decorates blocks without layout(binding) with Binding 0, so 0 reads as "none":
+      // every element then starts at binding 0, as GL's default; an explicit N gives N + i.
+      b.binding = d.binding > 0 ? d.binding + int(i) : -1;
+      b.dataSize = bufferLayout(blockType, false).size;
+      BufferPlace place;
+      place.block = int(x_.uniformBlocks.size());
+      x_.uniformBlocks.push_back(b);
+      enumerateUniforms(blockType, prefix, offset + i * sizeOf(blockType), place);
+    }
   }
 
   void defineGlobalVariable(const Inst& in) {
@@ -425,11 +538,12 @@ class Translator {
       v.readOnly = true;
       const uint32_t offset = v.base - x_.uniformBase;
       x_.uniformValues.resize(offset + v.size, 0);
-      // A uniform block's members are "Block.member", or plain "member" without an instance name.
-      const bool block = decorations_[v.type].block;
-      std::string prefix = name;
-      if (block) prefix = name.empty() ? std::string() : (names_.count(v.type) ? names_[v.type] : name);
-      enumerateUniforms(v.type, prefix, offset);
+      const Type& vt = type(v.type);
+      const uint32_t blockType = vt.op == spv::OpTypeArray ? vt.elem : v.type;
+      if (storage == spv::StorageClassUniform && decorations_[blockType].block)
+        defineUniformBlock(id, v.type, offset);
+      else
+        enumerateUniforms(v.type, name, offset);
     } else if (storage == spv::StorageClassInput) {
       v.readOnly = true;
       if (isPerVertexArray(id, storage, v.type))
