@@ -409,6 +409,7 @@ struct DrawCall {
   uint32_t count = 0;  // vertices (or indices)
   const IndexInput* indices = nullptr;
   int instanceCount = 1;
+  int firstInstanceId = 0;  // VertexInput::instanceId of the first instance (GL draws one instance at a time)
   int edgeFlagAttribute = -1;  // attribute whose x == 0 marks a boundary edge as hidden (polygon line mode)
   const Program* program = nullptr;
   const RenderState* state = nullptr;

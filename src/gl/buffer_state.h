@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -18,6 +19,7 @@
 namespace glint::gl {
 
 struct ProgramObject;
+struct GenericArray;
 
 // Mesa's (llvmpipe) limits, as GL 3.3 core reports them.
 inline constexpr int kMaxUniformBufferBindings = 90;     // GL_MAX_UNIFORM_BUFFER_BINDINGS
@@ -45,7 +47,19 @@ struct ProgramBlocks {
   std::vector<bool> everLoaded;
 };
 
+// GL 3.1 / 4.3 primitive restart, GL 3.2 provoking vertex, and the instancing / base vertex of
+// the draw command being executed (set by vertex_draws.cpp's entry points around the draw).
+struct VertexDrawState {
+  bool primitiveRestart = false;            // GL_PRIMITIVE_RESTART
+  bool primitiveRestartFixedIndex = false;  // GL_PRIMITIVE_RESTART_FIXED_INDEX
+  GLuint restartIndex = 0;                  // glPrimitiveRestartIndex
+  GLenum provokingVertex = GL_LAST_VERTEX_CONVENTION;
+  int instances = 1;
+  int32_t baseVertex = 0;
+};
+
 struct BufferState {
+  VertexDrawState draw;
   // Generic binding points (glBindBuffer targets of GL 3.0 / 3.1).
   std::shared_ptr<BufferObject> uniformBuffer, copyReadBuffer, copyWriteBuffer, transformFeedbackBuffer;
   std::array<IndexedBufferBinding, kMaxUniformBufferBindings> uniform{};
@@ -64,6 +78,16 @@ void unbindDeletedBuffer(GlContext& c, const BufferObject* b);
 void updateUniformBlocks(GlContext& c, ProgramObject& p);
 // get.cpp's fallback: values of the buffer-binding pnames and uniform-block limits (0: not one).
 int queryBufferState(GlContext& c, GLenum pname, double* values);
+// vertex_draws.cpp: draw.cpp's element-draw rules (restart, base vertex) applied to `in`.
+void applyElementRules(const GlContext& c, glint::IndexInput& in);
+// draw.cpp's buildRenderState: the provoking vertex convention.
+void applyVertexRasterState(const GlContext& c, glint::RasterState& raster);
+// shader_draw.cpp: issues `call` for every instance of the current draw command; attributes with
+// a divisor (non-null `instanced` entries, by location) read one element per `divisor` instances.
+void drawInstances(GlContext& c, glint::DrawCall& call, std::span<glint::VertexAttribute> streams,
+                   const std::array<const GenericArray*, glint::kMaxAttributes>& instanced);
+// glEnable / glIsEnabled: GL_PRIMITIVE_RESTART, GL_PRIMITIVE_RESTART_FIXED_INDEX (null: other caps).
+bool* vertexCapabilityFlag(GlContext& c, GLenum cap);
 // glGetInteger64v's 64-bit-only pnames: GL_MAX_SERVER_WAIT_TIMEOUT, GL_TIMESTAMP (nanoseconds
 // of std::chrono::steady_clock, the clock timer queries use).
 int64_t queryInteger64State(GlContext& c, GLenum pname);

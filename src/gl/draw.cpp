@@ -4,6 +4,7 @@
 // Called by the immediate-mode entry points (glEnd), the vertex-array draws (arrays.cpp) and by
 // every state change through submitPendingBatch. In GL_FEEDBACK / GL_SELECT render mode the
 // primitives go to feedback.h instead of the pipeline.
+#include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 
@@ -475,6 +476,7 @@ glint::RenderState buildRenderState(const GlContext& c) {
   b.colorWriteMask = uint8_t((s.colorBuffer.colorMask[0] ? 1 : 0) | (s.colorBuffer.colorMask[1] ? 2 : 0) |
                              (s.colorBuffer.colorMask[2] ? 4 : 0) | (s.colorBuffer.colorMask[3] ? 8 : 0));
   if (s.colorBuffer.drawBuffer == GL_NONE) b.colorWriteMask = 0;
+  applyVertexRasterState(c, ra);  // glProvokingVertex (vertex_draws.cpp)
   return r;
 }
 
@@ -604,6 +606,13 @@ bool prepareDraw(GlContext& c, const glint::Program** program, const glint::Rend
 void drawAttributes(GlContext& c, GLenum mode, std::span<const glint::VertexAttribute> attributes, uint32_t first,
                     uint32_t count, const glint::IndexInput* indices) {
   if (count == 0) return;
+  glint::IndexInput elementRules;
+  if (indices) {
+    // Primitive restart and glDraw*BaseVertex's offset (vertex_draws.cpp).
+    elementRules = *indices;
+    applyElementRules(c, elementRules);
+    indices = &elementRules;
+  }
   if (drawWithProgram(c, mode, attributes, first, count, indices)) return;  // glUseProgram's program
   const glint::Program* program;
   const glint::RenderState* state;

@@ -48,6 +48,8 @@ void getVertexAttrib(GlContext& c, GLuint index, GLenum pname, T* params) {
     case GL_VERTEX_ATTRIB_ARRAY_TYPE: *params = T(a.type); break;
     case GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: *params = T(a.normalized); break;
     case GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: *params = T(a.buffer ? a.buffer->name : 0); break;
+    case GL_VERTEX_ATTRIB_ARRAY_DIVISOR: *params = T(a.divisor); break;
+    case GL_VERTEX_ATTRIB_ARRAY_INTEGER: *params = T(a.integer); break;
     case GL_CURRENT_VERTEX_ATTRIB:
       // Generic attribute 0 has no current value of its own (GL 2.1 section 6.1.14).
       if (index == 0) return setError(c, GL_INVALID_OPERATION);
@@ -88,6 +90,7 @@ size_t genericTypeBytes(GLenum type) {
     default: return 4;
   }
 }
+}  // namespace
 
 // Element i of a generic array as a vec4 (missing components 0, 0, 1; GL 2.1 section 2.8),
 // integer types normalized when the array says so (section 2.1.2); (0, 0, 0, 1) past the end of
@@ -125,6 +128,8 @@ Vec4 readGenericElement(const GenericArray& a, uint32_t i) {
   }
   return Vec4(v[0], v[1], v[2], v[3]);
 }
+
+namespace {
 }  // namespace
 
 std::shared_ptr<const GenericBatch> captureGenericArrays(const GlContext& c, const std::vector<uint32_t>& elements) {

@@ -195,14 +195,21 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   // so the program object stays alive (and unchanged, settleProgram) until then.
   c.frame.keepAlive.push_back(s->current);
   p.inFlight = true;
-  c.device->draw(call);
+  // Per-instance arrays (glVertexAttribDivisor) by attribute location.
+  std::array<const GenericArray*, kMaxAttributes> instanced{};
+  if (s->arrayDraw && !s->listGeneric)
+    for (const AttributeSource& src : p.sources)
+      if (src.generic >= 0 && src.generic < kMaxVertexAttribs && s->generic[size_t(src.generic)].enabled &&
+          s->generic[size_t(src.generic)].divisor > 0)
+        instanced[size_t(src.location)] = &s->generic[size_t(src.generic)];
+  drawInstances(c, call, streams, instanced);
   return true;
 }
 
 bool* shaderCapabilityFlag(GlContext& c, GLenum cap) {
   if (cap == GL_VERTEX_PROGRAM_POINT_SIZE) return &shaderState(c).vertexProgramPointSize;
   if (cap == GL_VERTEX_PROGRAM_TWO_SIDE) return &shaderState(c).vertexProgramTwoSide;
-  return nullptr;
+  return vertexCapabilityFlag(c, cap);
 }
 
 int queryShaderState(GlContext& c, GLenum pname, double* v) {

@@ -85,6 +85,8 @@ struct GenericArray {
   int stride = 0;
   const void* pointer = nullptr;
   std::shared_ptr<BufferObject> buffer;
+  GLuint divisor = 0;    // glVertexAttribDivisor (GL 3.3): a new element every `divisor` instances
+  bool integer = false;  // glVertexAttribIPointer (GL 3.0): integers reach the shader unconverted
 };
 
 // A vertex array object (GL 3.0 section 2.10): the generic arrays and the element buffer.
@@ -179,6 +181,8 @@ GLenum programDrawModeError(GlContext& c, GLenum mode);
 // AttribSlot order; generic attributes are added here) and returns true.
 bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute> attributes, uint32_t first,
                      uint32_t count, const IndexInput* indices);
+// shader_attribs.cpp: element i of a generic array as a vec4 (normalized as the array says).
+Vec4 readGenericElement(const GenericArray& a, uint32_t i);
 // draw.cpp's emitVertex: records the current generic attributes for the vertex just added to
 // the immediate-mode batch.
 void recordGenericVertex(GlContext& c);

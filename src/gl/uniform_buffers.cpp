@@ -178,6 +178,11 @@ int queryBufferState(GlContext& c, GLenum pname, double* v) {
     case GL_COPY_READ_BUFFER: v[0] = name(bufferState(c).copyReadBuffer); return 1;
     case GL_COPY_WRITE_BUFFER: v[0] = name(bufferState(c).copyWriteBuffer); return 1;
     case GL_TRANSFORM_FEEDBACK_BUFFER_BINDING: v[0] = name(bufferState(c).transformFeedbackBuffer); return 1;
+    case GL_PRIMITIVE_RESTART: v[0] = bufferState(c).draw.primitiveRestart; return 1;
+    case GL_PRIMITIVE_RESTART_FIXED_INDEX: v[0] = bufferState(c).draw.primitiveRestartFixedIndex; return 1;
+    case GL_PRIMITIVE_RESTART_INDEX: v[0] = bufferState(c).draw.restartIndex; return 1;
+    case GL_PROVOKING_VERTEX: v[0] = bufferState(c).draw.provokingVertex; return 1;
+    case GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION: v[0] = 1; return 1;
     case GL_MAX_UNIFORM_BUFFER_BINDINGS: v[0] = kMaxUniformBufferBindings; return 1;
     case GL_MAX_UNIFORM_BLOCK_SIZE: v[0] = kMaxUniformBlockSize; return 1;
     case GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT: v[0] = kUniformBufferOffsetAlignment; return 1;

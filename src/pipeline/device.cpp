@@ -602,7 +602,7 @@ struct Device::Impl {
       chunkCount = uint32_t(std::clamp<size_t>(call.count / kMinChunkElements, 2, chunks.size()));
 
     for (int instance = 0; instance < call.instanceCount; ++instance) {
-      job.instanceId = instance;
+      job.instanceId = call.firstInstanceId + instance;
       ++stats.drawCalls;
       if (chunkCount == 1) {
         Chunk& c = chunks[0];
