@@ -541,6 +541,8 @@ GLINT_GL_API void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const 
     b.usage = usage;
     b.mapped = false;
     b.mapPointer = nullptr;
+    b.mapOffset = b.mapLength = 0;
+    b.mapAccessFlags = 0;
   });
 }
 GLINT_GL_API void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const GLvoid* data) {
@@ -551,7 +553,9 @@ GLINT_GL_API void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLs
     if (!*binding) return setError(c, GL_INVALID_OPERATION);
     BufferObject& b = **binding;
     if (offset < 0 || size < 0 || size_t(offset + size) > b.data.size()) return setError(c, GL_INVALID_VALUE);
-    if (b.mapped) return setError(c, GL_INVALID_OPERATION);
+    // Writing into the mapped range is INVALID_OPERATION; Mesa lets writes beside a
+    // glMapBufferRange range through.
+    if (b.mapped && offset < b.mapOffset + b.mapLength && b.mapOffset < offset + size) return setError(c, GL_INVALID_OPERATION);
     flushRendering(c);
     if (size) std::memcpy(b.data.data() + offset, data, size_t(size));
   });
@@ -580,6 +584,9 @@ GLINT_GL_API GLvoid* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {
     b.mapped = true;
     b.access = access;
     b.mapPointer = b.data.data();
+    b.mapOffset = 0;
+    b.mapLength = int64_t(b.data.size());
+    b.mapAccessFlags = access == GL_READ_ONLY ? GL_MAP_READ_BIT : access == GL_WRITE_ONLY ? GL_MAP_WRITE_BIT : GL_MAP_READ_BIT | GL_MAP_WRITE_BIT;
     return b.mapPointer;
   });
 }
@@ -591,6 +598,8 @@ GLINT_GL_API GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
     if (!*binding || !(*binding)->mapped) return setError(c, GL_INVALID_OPERATION), GL_FALSE;
     (*binding)->mapped = false;
     (*binding)->mapPointer = nullptr;
+    (*binding)->mapOffset = (*binding)->mapLength = 0;
+    (*binding)->mapAccessFlags = 0;
     return GL_TRUE;
   });
 }
@@ -606,6 +615,9 @@ GLINT_GL_API void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname,
       case GL_BUFFER_USAGE: *params = GLint(b.usage); break;
       case GL_BUFFER_ACCESS: *params = GLint(b.access); break;
       case GL_BUFFER_MAPPED: *params = b.mapped ? 1 : 0; break;
+      case GL_BUFFER_MAP_OFFSET: *params = GLint(b.mapOffset); break;
+      case GL_BUFFER_MAP_LENGTH: *params = GLint(b.mapLength); break;
+      case GL_BUFFER_ACCESS_FLAGS: *params = GLint(b.mapAccessFlags); break;
       default: setError(c, GL_INVALID_ENUM);
     }
   });

@@ -101,6 +101,10 @@ struct BufferObject {
   GLenum access = GL_READ_WRITE;
   bool mapped = false;
   void* mapPointer = nullptr;
+  // glMapBufferRange (GL 3.0 section 2.9.3): the mapped range and its access bits (glMapBuffer
+  // maps everything with the bits its access names).
+  int64_t mapOffset = 0, mapLength = 0;
+  GLbitfield mapAccessFlags = 0;
 };
 
 // What glTexImage was told about one level (queried by glGetTexLevelParameter).

@@ -104,12 +104,13 @@ void bindIndexed(GlContext& c, GLenum target, GLuint index, GLuint buffer, GLint
   const bool uniform = target == GL_UNIFORM_BUFFER;
   const GLuint count = uniform ? kMaxUniformBufferBindings : kMaxTransformFeedbackBuffers;
   if (index >= count) return setError(c, GL_INVALID_VALUE);
-  if (ranged && buffer != 0) {
-    // Section 2.9: a range needs a positive size and a non-negative offset; uniform ranges start
-    // at multiples of UNIFORM_BUFFER_OFFSET_ALIGNMENT, feedback ranges at multiples of 4.
-    if (size <= 0 || offset < 0) return setError(c, GL_INVALID_VALUE);
-    if (uniform && offset % kUniformBufferOffsetAlignment != 0) return setError(c, GL_INVALID_VALUE);
-    if (!uniform && (offset % 4 != 0 || size % 4 != 0)) return setError(c, GL_INVALID_VALUE);
+  if (ranged) {
+    // Section 2.9: a buffer's range needs a positive size; uniform ranges start at multiples of
+    // UNIFORM_BUFFER_OFFSET_ALIGNMENT, feedback ranges at multiples of 4 (Mesa tests only those
+    // low bits, so a negative aligned offset passes, and it tests them for buffer 0 too).
+    if (buffer != 0 && size <= 0) return setError(c, GL_INVALID_VALUE);
+    if (uniform && (offset & (kUniformBufferOffsetAlignment - 1)) != 0) return setError(c, GL_INVALID_VALUE);
+    if (!uniform && ((offset & 3) != 0 || (size & 3) != 0)) return setError(c, GL_INVALID_VALUE);
   }
   if (c.batch.pending()) submitPendingBatch(c);
   IndexedBufferBinding& slot = uniform ? b.uniform[index] : b.feedback[index];

@@ -157,8 +157,6 @@ GLINT_GL_API void GLAPIENTRY glVertexAttribDivisor(GLuint index, GLuint divisor)
   immediate([&](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     ShaderState& s = shaderState(c);
-    // GL 3.3 core: no default vertex array object to change.
-    if (s.coreMajor > 0 && s.boundVertexArray == 0) return setError(c, GL_INVALID_OPERATION);
     if (index >= GLuint(kMaxVertexAttribs)) return setError(c, GL_INVALID_VALUE);
     if (c.batch.pending()) submitPendingBatch(c);
     s.generic[index].divisor = divisor;

@@ -2,7 +2,7 @@
  * a mat4, a vec3 array, a struct and a row_major mat3, declared by two programs that read it
  * through one binding point (glUniformBlockBinding); an instance-named block, an array of
  * blocks bound element by element, and a #version 420 block with layout(binding = N). Between
- * draws the buffer changes through glBufferSubData, glMapBuffer and a rebind of another range
+ * draws the buffer changes through glBufferSubData, glMapBufferRange, glMapBuffer and a rebind of another range
  * (glBindBufferRange at an aligned offset); each quad shows the block contents of its draw.
  * Prints the block queries (indices valid, data sizes, member offsets / strides / matrix
  * strides / row-major flags by name, bindings, referenced-by flags) and the indexed binding
@@ -184,6 +184,9 @@ void draw(void)
     float scene[kSceneFloats];
     glBindBuffer(GL_UNIFORM_BUFFER, buffers[0]);
     glBufferData(GL_UNIFORM_BUFFER, kSecondRange + kSceneFloats * sizeof(float), NULL, GL_DYNAMIC_DRAW);
+    GLint64 uboSize = 0;
+    glGetBufferParameteri64v(GL_UNIFORM_BUFFER, GL_BUFFER_SIZE, &uboSize);
+    printf("scene buffer size %lld\n", (long long)uboSize);
     fillScene(scene, -0.7f, 0.55f, 0.22f, 0.3f, 1.0f);
     glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof scene, scene);
     fillScene(scene, -0.1f, 0.55f, 0.22f, -0.5f, 0.6f);
@@ -244,13 +247,22 @@ void draw(void)
     /* Program B shares binding 1 (now the updated second range); its quads sit lower. */
     glUseProgram(b);
     drawQuad();
-    /* glMapBuffer writes: a new scale and angle. */
-    float *mapped = (float *)glMapBuffer(GL_UNIFORM_BUFFER, GL_WRITE_ONLY);
+    /* glMapBufferRange writes over the second range: a new place, scale and angle. */
+    float *mapped = (float *)glMapBufferRange(GL_UNIFORM_BUFFER, kSecondRange, sizeof scene,
+                                              GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_RANGE_BIT);
     if (mapped) {
         fillScene(scene, -0.65f, 0.05f, 0.25f, 0.2f, 1.0f);
-        memcpy((char *)mapped + kSecondRange, scene, sizeof scene);
+        memcpy(mapped, scene, sizeof scene);
         glUnmapBuffer(GL_UNIFORM_BUFFER);
     }
+    drawQuad();
+    /* glMapBuffer: only the tint of the first element changes. */
+    mapped = (float *)glMapBuffer(GL_UNIFORM_BUFFER, GL_WRITE_ONLY);
+    if (mapped) {
+        mapped[kSecondRange / 4 + 16] = 0.2f;
+        glUnmapBuffer(GL_UNIFORM_BUFFER);
+    }
+    glBindBufferRange(GL_UNIFORM_BUFFER, 1, buffers[0], kSecondRange, sizeof scene);
     drawQuad();
     /* Extra from its second element (a re-ranged binding 2). */
     glBindBufferRange(GL_UNIFORM_BUFFER, 2, buffers[1], 16, 16);
