@@ -56,6 +56,9 @@ struct VertexDrawState {
   GLenum provokingVertex = GL_LAST_VERTEX_CONVENTION;
   int instances = 1;
   int32_t baseVertex = 0;
+  // glVertexAttribI* values as given (vertex_integer.cpp), for glGetVertexAttribIiv / Iuiv.
+  std::array<std::array<uint32_t, 4>, 16> currentIntegers{};
+  std::array<bool, 16> currentIntegerSet{};
 };
 
 struct BufferState {

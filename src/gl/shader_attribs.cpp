@@ -240,6 +240,7 @@ GLINT_GL_API void GLAPIENTRY glVertexAttribPointer(GLuint index, GLint size, GLe
     a.stride = stride;
     a.pointer = pointer;
     a.buffer = c.client.arrays.arrayBuffer;
+    a.integer = false;
     ++c.stateSerial;
   });
 }

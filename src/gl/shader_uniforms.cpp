@@ -5,6 +5,7 @@
 // each draw (shader_draw.cpp calls updateBuiltinUniforms).
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "gl/draw.h"
 #include "gl/shader_state.h"
@@ -233,7 +234,7 @@ void updateBuiltinUniforms(GlContext& c, ProgramObject& p) {
 
 namespace {
 
-enum class Given { Float, Int, Matrix };
+enum class Given { Float, Int, Matrix, UInt };
 
 // glUniform* (GL 2.1 section 2.15.3): `count` elements of `components` values at `location`
 // of the current program. Errors: no current program, a location of another size or type,
@@ -256,14 +257,17 @@ void uniform(GlContext& c, GLint location, GLsizei count, int components, Given 
   if (matrix && u.columns != columns) return setError(c, GL_INVALID_OPERATION);
   if (given == Given::Float && (u.kind == K::Int || u.kind == K::UInt || u.kind == K::Sampler)) return setError(c, GL_INVALID_OPERATION);
   if (given == Given::Int && (u.kind == K::Float || u.kind == K::UInt)) return setError(c, GL_INVALID_OPERATION);
+  // GL 3.0 section 2.20.3: glUniform*ui sets uint (and bool) uniforms only.
+  if (given == Given::UInt && u.kind != K::UInt && u.kind != K::Bool) return setError(c, GL_INVALID_OPERATION);
   if (u.kind == K::Sampler && components != 1) return setError(c, GL_INVALID_OPERATION);
   if (count > 1 && u.arraySize == 1) return setError(c, GL_INVALID_OPERATION);
   if (count == 0) return;
   const GLsizei n = std::min<GLsizei>(count, u.arraySize - l.element);
   const int per = components * columns;
-  if (u.kind == K::Sampler)
-    for (GLsizei k = 0; k < n; ++k)
-      if (values[k] < 0 || values[k] >= T(kMaxTextureImageUnits)) return setError(c, GL_INVALID_VALUE);
+  if constexpr (!std::is_unsigned_v<T>)
+    if (u.kind == K::Sampler)
+      for (GLsizei k = 0; k < n; ++k)
+        if (values[k] < 0 || values[k] >= T(kMaxTextureImageUnits)) return setError(c, GL_INVALID_VALUE);
   std::vector<T> data(values, values + size_t(n) * size_t(per));
   if (matrix && transpose) {
     // Rows given: element (row r, column k) is at r * columns + k.
@@ -274,7 +278,13 @@ void uniform(GlContext& c, GLint location, GLsizei count, int components, Given 
   }
   if (!beginStateChange(c)) return;
   settleProgram(c, p);
-  p.program->setUniform(l.name, std::span<const T>(data));
+  if constexpr (std::is_unsigned_v<T>) {
+    std::vector<int32_t> bits(data.size());
+    std::memcpy(bits.data(), data.data(), data.size() * sizeof(int32_t));
+    p.program->setUniform(l.name, std::span<const int32_t>(bits));
+  } else {
+    p.program->setUniform(l.name, std::span<const T>(data));
+  }
 }
 
 template <class T>
@@ -351,6 +361,10 @@ GLINT_UNIFORM_SCALARS(1i, GLint, Given::Int, 1, GLint v0)
 GLINT_UNIFORM_SCALARS(2i, GLint, Given::Int, 2, GLint v0, GLint v1)
 GLINT_UNIFORM_SCALARS(3i, GLint, Given::Int, 3, GLint v0, GLint v1, GLint v2)
 GLINT_UNIFORM_SCALARS(4i, GLint, Given::Int, 4, GLint v0, GLint v1, GLint v2, GLint v3)
+GLINT_UNIFORM_SCALARS(1ui, GLuint, Given::UInt, 1, GLuint v0)
+GLINT_UNIFORM_SCALARS(2ui, GLuint, Given::UInt, 2, GLuint v0, GLuint v1)
+GLINT_UNIFORM_SCALARS(3ui, GLuint, Given::UInt, 3, GLuint v0, GLuint v1, GLuint v2)
+GLINT_UNIFORM_SCALARS(4ui, GLuint, Given::UInt, 4, GLuint v0, GLuint v1, GLuint v2, GLuint v3)
 
 // Vector forms copy the values now (section 5.4: a display list keeps the values, not the pointer).
 #define GLINT_UNIFORM_VECTOR(suffix, T, given, n)                                              \
@@ -367,6 +381,10 @@ GLINT_UNIFORM_VECTOR(1iv, GLint, Given::Int, 1)
 GLINT_UNIFORM_VECTOR(2iv, GLint, Given::Int, 2)
 GLINT_UNIFORM_VECTOR(3iv, GLint, Given::Int, 3)
 GLINT_UNIFORM_VECTOR(4iv, GLint, Given::Int, 4)
+GLINT_UNIFORM_VECTOR(1uiv, GLuint, Given::UInt, 1)
+GLINT_UNIFORM_VECTOR(2uiv, GLuint, Given::UInt, 2)
+GLINT_UNIFORM_VECTOR(3uiv, GLuint, Given::UInt, 3)
+GLINT_UNIFORM_VECTOR(4uiv, GLuint, Given::UInt, 4)
 
 // glUniformMatrix{C}x{R}fv: C columns of R rows.
 #define GLINT_UNIFORM_MATRIX(suffix, columns, rows)                                                               \
@@ -394,6 +412,18 @@ GLINT_GL_API void GLAPIENTRY glGetUniformfv(GLuint program, GLint location, GLfl
 GLINT_GL_API void GLAPIENTRY glGetUniformiv(GLuint program, GLint location, GLint* params) {
   immediate([&](GlContext& c) { getUniform(c, program, location, params); });
 }
+GLINT_GL_API void GLAPIENTRY glGetUniformuiv(GLuint program, GLint location, GLuint* params) {
+  immediate([&](GlContext& c) { getUniform(c, program, location, params); });
+}
+GLINT_GL_ALIAS(glUniform1uiEXT, glUniform1ui);
+GLINT_GL_ALIAS(glUniform2uiEXT, glUniform2ui);
+GLINT_GL_ALIAS(glUniform3uiEXT, glUniform3ui);
+GLINT_GL_ALIAS(glUniform4uiEXT, glUniform4ui);
+GLINT_GL_ALIAS(glUniform1uivEXT, glUniform1uiv);
+GLINT_GL_ALIAS(glUniform2uivEXT, glUniform2uiv);
+GLINT_GL_ALIAS(glUniform3uivEXT, glUniform3uiv);
+GLINT_GL_ALIAS(glUniform4uivEXT, glUniform4uiv);
+GLINT_GL_ALIAS(glGetUniformuivEXT, glGetUniformuiv);
 
 // ARB_shader_objects names.
 GLINT_GL_API GLint GLAPIENTRY glGetUniformLocationARB(GLhandleARB program, const GLcharARB* name) {
