@@ -61,8 +61,14 @@ struct VertexDrawState {
   std::array<bool, 16> currentIntegerSet{};
 };
 
+// A fence sync object (GL 3.2 section 5.2): signalled once the commands before it completed.
+struct SyncObject {
+  bool signaled = false;
+};
+
 struct BufferState {
   VertexDrawState draw;
+  std::unordered_map<const SyncObject*, std::unique_ptr<SyncObject>> syncs;  // by the GLsync handed out
   // Generic binding points (glBindBuffer targets of GL 3.0 / 3.1).
   std::shared_ptr<BufferObject> uniformBuffer, copyReadBuffer, copyWriteBuffer, transformFeedbackBuffer;
   std::array<IndexedBufferBinding, kMaxUniformBufferBindings> uniform{};

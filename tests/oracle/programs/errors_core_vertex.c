@@ -153,6 +153,51 @@ void draw(void)
     glGetIntegerv(GL_PROVOKING_VERTEX, &value);
     printf("provoking still last %d\n", value == GL_LAST_VERTEX_CONVENTION);
 
+    /* Sync objects. */
+    GLsync bogus = (GLsync)(size_t)0x1234;
+    CHECK("fence bad condition", glFenceSync(0x1234, 0));
+    CHECK("fence bad flags", glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 1));
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    printf("fence is-sync %d bogus %d null %d\n", glIsSync(fence), glIsSync(bogus), glIsSync(NULL));
+    CHECK("client-wait bogus", glClientWaitSync(bogus, 0, 0));
+    CHECK("client-wait bad flags", glClientWaitSync(fence, 0x8, 0));
+    CHECK("wait bogus", glWaitSync(bogus, 0, GL_TIMEOUT_IGNORED));
+    CHECK("wait flags", glWaitSync(fence, 1, GL_TIMEOUT_IGNORED));
+    CHECK("wait timeout", glWaitSync(fence, 0, 5));
+    CHECK("wait ok", glWaitSync(fence, 0, GL_TIMEOUT_IGNORED));
+    GLenum waited = glClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull);
+    printf("client-wait done %d\n", waited == GL_ALREADY_SIGNALED || waited == GL_CONDITION_SATISFIED);
+    GLint syncValue[4] = {-1, -1, -1, -1};
+    GLsizei syncLength = -1;
+    glGetSynciv(fence, GL_OBJECT_TYPE, 1, &syncLength, &syncValue[0]);
+    glGetSynciv(fence, GL_SYNC_CONDITION, 1, NULL, &syncValue[1]);
+    glGetSynciv(fence, GL_SYNC_FLAGS, 1, NULL, &syncValue[2]);
+    glGetSynciv(fence, GL_SYNC_STATUS, 1, NULL, &syncValue[3]);
+    printf("sync type 0x%x condition 0x%x flags %d status 0x%x length %d\n", syncValue[0], syncValue[1], syncValue[2],
+           syncValue[3], syncLength);
+    printf("client-wait again already %d\n", glClientWaitSync(fence, 0, 0) == GL_ALREADY_SIGNALED);
+    CHECK("synciv bad pname", glGetSynciv(fence, GL_TEXTURE_2D, 1, NULL, syncValue));
+    CHECK("synciv bogus", glGetSynciv(bogus, GL_SYNC_STATUS, 1, NULL, syncValue));
+    CHECK("delete sync null", glDeleteSync(NULL));
+    CHECK("delete sync bogus", glDeleteSync(bogus));
+    CHECK("delete sync", glDeleteSync(fence));
+    printf("deleted is-sync %d\n", glIsSync(fence));
+    CHECK("client-wait deleted", glClientWaitSync(fence, 0, 0));
+
+    /* 64-bit queries. */
+    GLint64 wide = 0, t1 = 0, t2 = 0;
+    GLint narrow = 0;
+    glGetInteger64v(GL_MAX_SERVER_WAIT_TIMEOUT, &wide);
+    printf("max-server-wait positive %d\n", wide > 0);
+    glGetInteger64v(GL_MAX_UNIFORM_BLOCK_SIZE, &wide);
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &narrow);
+    printf("64-bit block size matches %d\n", wide == narrow);
+    glGetInteger64v(GL_TIMESTAMP, &t1);
+    glGetInteger64v(GL_TIMESTAMP, &t2);
+    printf("timestamps positive %d ordered %d\n", t1 > 0, t2 >= t1);
+    CHECK("integer64 bad pname", glGetInteger64v(GL_TEXTURE_2D + 1, &wide));
+
     glDeleteBuffers(3, buffers);
     glDeleteVertexArrays(1, &vao);
     glDeleteProgram(p);
