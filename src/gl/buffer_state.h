@@ -40,7 +40,7 @@ struct IndexedBufferBinding {
 // A linked program's uniform blocks, their binding points (glUniformBlockBinding) and what was
 // last loaded into each block's uniforms (reloaded when the bound range's bytes differ).
 struct ProgramBlocks {
-  const glsl::Program* program = nullptr;  // the link these belong to
+  std::weak_ptr<glsl::Program> program;  // the link these belong to
   std::vector<glsl::ActiveUniformBlock> blocks;
   std::vector<GLuint> bindings;
   std::vector<std::vector<uint8_t>> loaded;
@@ -97,6 +97,15 @@ void drawInstances(GlContext& c, glint::DrawCall& call, std::span<glint::VertexA
                    const std::array<const GenericArray*, glint::kMaxAttributes>& instanced);
 // glEnable / glIsEnabled: GL_PRIMITIVE_RESTART, GL_PRIMITIVE_RESTART_FIXED_INDEX (null: other caps).
 bool* vertexCapabilityFlag(GlContext& c, GLenum cap);
+// vertex_packed.cpp: GL 3.3's packed vertex types (GL_INT_2_10_10_10_REV,
+// GL_UNSIGNED_INT_2_10_10_10_REV), one 32-bit word as x, y, z, w (GL 3.3 section 2.8.1).
+bool packedVertexType(GLenum type);
+// The four components of `word`; signed normalized values as max(c / (2^(b-1) - 1), -1) when
+// `clampRule` (GL 4.2+, and what Mesa's vertex fetch does), else (2c + 1) / (2^b - 1).
+Vec4 unpackVertex2101010(uint32_t word, bool isSigned, bool normalized, bool clampRule);
+// shader_draw.cpp: a packed generic array as a float stream (converted for the draw and kept in
+// the frame); client-memory arrays (no extent known) read as the constant (0, 0, 0, 1).
+glint::VertexAttribute packedVertexStream(GlContext& c, const GenericArray& a);
 // glGetInteger64v's 64-bit-only pnames: GL_MAX_SERVER_WAIT_TIMEOUT, GL_TIMESTAMP (nanoseconds
 // of std::chrono::steady_clock, the clock timer queries use).
 int64_t queryInteger64State(GlContext& c, GLenum pname);

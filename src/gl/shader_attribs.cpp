@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 
+#include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 
@@ -96,7 +97,7 @@ size_t genericTypeBytes(GLenum type) {
 // integer types normalized when the array says so (section 2.1.2); (0, 0, 0, 1) past the end of
 // its buffer.
 Vec4 readGenericElement(const GenericArray& a, uint32_t i) {
-  const size_t bytes = size_t(a.size) * genericTypeBytes(a.type);
+  const size_t bytes = packedVertexType(a.type) ? 4 : size_t(a.size) * genericTypeBytes(a.type);
   const size_t stride = a.stride ? size_t(a.stride) : bytes;
   const uint8_t* p = nullptr;
   if (a.buffer) {
@@ -106,6 +107,11 @@ Vec4 readGenericElement(const GenericArray& a, uint32_t i) {
   } else {
     if (!a.pointer) return Vec4(0.0f, 0.0f, 0.0f, 1.0f);
     p = static_cast<const uint8_t*>(a.pointer) + size_t(i) * stride;
+  }
+  if (packedVertexType(a.type)) {
+    uint32_t word;
+    std::memcpy(&word, p, 4);
+    return unpackVertex2101010(word, a.type == GL_INT_2_10_10_10_REV, a.normalized, true);
   }
   float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   for (int k = 0; k < a.size && k < 4; ++k) {
@@ -232,7 +238,9 @@ GLINT_GL_API void GLAPIENTRY glVertexAttribPointer(GLuint index, GLint size, GLe
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (index >= GLuint(kMaxVertexAttribs)) return setError(c, GL_INVALID_VALUE);
     if (size < 1 || size > 4 || stride < 0) return setError(c, GL_INVALID_VALUE);
-    if (!validType(type)) return setError(c, GL_INVALID_ENUM);
+    if (!validType(type) && !packedVertexType(type)) return setError(c, GL_INVALID_ENUM);
+    // GL 3.3 section 2.8: the packed 2_10_10_10 types hold exactly four components.
+    if (packedVertexType(type) && size != 4) return setError(c, GL_INVALID_OPERATION);
     GenericArray& a = shaderState(c).generic[index];
     a.size = size;
     a.type = type;

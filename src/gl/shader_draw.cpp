@@ -38,7 +38,8 @@ int typeBytes(GLenum type) {
 // Client memory has no known extent; the draw reads exactly the elements it names.
 constexpr size_t kUnboundedClientBytes = size_t(1) << 62;
 
-VertexAttribute genericStream(const GenericArray& a) {
+VertexAttribute genericStream(GlContext& c, const GenericArray& a) {
+  if (packedVertexType(a.type)) return packedVertexStream(c, a);  // vertex_packed.cpp
   VertexAttribute va;
   va.type = componentTypeOf(a.type);
   va.components = a.size;
@@ -164,7 +165,7 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
     if (src.ffSlot >= 0) {
       if (size_t(src.ffSlot) < attributes.size()) va = attributes[size_t(src.ffSlot)];
       // gl_Vertex reads generic array 0 when that is enabled instead (they alias, section 2.7).
-      if (src.ffSlot == kAttribPosition && s->arrayDraw && s->generic[0].enabled) va = genericStream(s->generic[0]);
+      if (src.ffSlot == kAttribPosition && s->arrayDraw && s->generic[0].enabled) va = genericStream(c, s->generic[0]);
       if (src.ffSlot == kAttribPosition && s->listGeneric && !s->listGeneric->values[0].empty())
         va = vec4Stream(s->listGeneric->values[0], uint32_t(s->listGeneric->values[0].size()));
     } else if (src.generic >= 0 && src.generic < kMaxVertexAttribs) {
@@ -172,7 +173,7 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
       const std::vector<Vec4>& recorded = s->batchGeneric[size_t(g)];
       const std::vector<Vec4>* listed = s->listGeneric ? &s->listGeneric->values[size_t(g)] : nullptr;
       if (listed && !listed->empty()) va = vec4Stream(*listed, uint32_t(listed->size()));
-      else if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(s->generic[size_t(g)]);
+      else if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(c, s->generic[size_t(g)]);
       else if (g == 0 && !attributes.empty()) va = attributes[kAttribPosition];
       else if (fromBatch && recorded.size() >= c.batch.count) va = vec4Stream(recorded, c.batch.count);
       else va = constantStream(s->genericCurrent[size_t(g)]);

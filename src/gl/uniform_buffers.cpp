@@ -52,9 +52,9 @@ bool coreProfile(const GlContext& c) {
 // The blocks of `p`'s current link (bindings start at layout(binding) or 0, section 2.11.4).
 ProgramBlocks& programBlocks(GlContext& c, ProgramObject& p) {
   ProgramBlocks& pb = bufferState(c).programs[p.name];
-  if (pb.program != p.program.get()) {
+  if (pb.program.lock() != p.program || !p.program) {
     pb = ProgramBlocks{};
-    pb.program = p.program.get();
+    pb.program = p.program;
     if (p.program) pb.blocks = p.program->uniformBlocks();
     for (const glsl::ActiveUniformBlock& b : pb.blocks) pb.bindings.push_back(b.binding >= 0 ? GLuint(b.binding) : 0u);
     pb.loaded.resize(pb.blocks.size());
