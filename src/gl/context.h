@@ -101,6 +101,10 @@ struct BufferObject {
   GLenum access = GL_READ_WRITE;
   bool mapped = false;
   void* mapPointer = nullptr;
+  // glMapBufferRange (GL 3.0 section 2.9.3): the mapped range and its access bits (glMapBuffer
+  // maps everything with the bits its access names).
+  int64_t mapOffset = 0, mapLength = 0;
+  GLbitfield mapAccessFlags = 0;
 };
 
 // What glTexImage was told about one level (queried by glGetTexLevelParameter).
@@ -557,6 +561,8 @@ struct GlContext {
   std::shared_ptr<void> fixedFunctionPrivate;
   // Shader and program objects, generic vertex attributes (shader_state.h).
   std::shared_ptr<void> shaderPrivate;
+  // GL 3.x buffer bindings (uniform, copy, transform feedback) and uniform-block state (buffer_state.h).
+  std::shared_ptr<void> bufferPrivate;
 
   // -- occlusion queries (GL 1.5 section 4.1.6A, queries.cpp); query objects are per context.
   struct QueryObject {

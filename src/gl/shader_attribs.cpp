@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 
+#include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 
@@ -48,6 +49,8 @@ void getVertexAttrib(GlContext& c, GLuint index, GLenum pname, T* params) {
     case GL_VERTEX_ATTRIB_ARRAY_TYPE: *params = T(a.type); break;
     case GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: *params = T(a.normalized); break;
     case GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: *params = T(a.buffer ? a.buffer->name : 0); break;
+    case GL_VERTEX_ATTRIB_ARRAY_DIVISOR: *params = T(a.divisor); break;
+    case GL_VERTEX_ATTRIB_ARRAY_INTEGER: *params = T(a.integer); break;
     case GL_CURRENT_VERTEX_ATTRIB:
       // Generic attribute 0 has no current value of its own (GL 2.1 section 6.1.14).
       if (index == 0) return setError(c, GL_INVALID_OPERATION);
@@ -73,10 +76,10 @@ void recordGenericVertex(GlContext& c) {
 bool genericArrayZeroEnabled(const GlContext& c) {
   const ShaderState* s = shaderStateIfAny(c);
   if (!s || !s->current) return false;
+  // GL 3.1 core (appendix E.2.2) drops the "array 0 provides the vertices" rule: a draw makes
+  // its vertices even with no array enabled (the shader reads gl_VertexID, uniforms, blocks).
   if (s->coreMajor == 0) return s->generic[0].enabled;
-  for (const GenericArray& a : s->generic)
-    if (a.enabled) return true;
-  return false;
+  return true;
 }
 
 namespace {
@@ -88,12 +91,13 @@ size_t genericTypeBytes(GLenum type) {
     default: return 4;
   }
 }
+}  // namespace
 
 // Element i of a generic array as a vec4 (missing components 0, 0, 1; GL 2.1 section 2.8),
 // integer types normalized when the array says so (section 2.1.2); (0, 0, 0, 1) past the end of
 // its buffer.
 Vec4 readGenericElement(const GenericArray& a, uint32_t i) {
-  const size_t bytes = size_t(a.size) * genericTypeBytes(a.type);
+  const size_t bytes = packedVertexType(a.type) ? 4 : size_t(a.size) * genericTypeBytes(a.type);
   const size_t stride = a.stride ? size_t(a.stride) : bytes;
   const uint8_t* p = nullptr;
   if (a.buffer) {
@@ -103,6 +107,11 @@ Vec4 readGenericElement(const GenericArray& a, uint32_t i) {
   } else {
     if (!a.pointer) return Vec4(0.0f, 0.0f, 0.0f, 1.0f);
     p = static_cast<const uint8_t*>(a.pointer) + size_t(i) * stride;
+  }
+  if (packedVertexType(a.type)) {
+    uint32_t word;
+    std::memcpy(&word, p, 4);
+    return unpackVertex2101010(word, a.type == GL_INT_2_10_10_10_REV, a.normalized, true);
   }
   float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   for (int k = 0; k < a.size && k < 4; ++k) {
@@ -125,6 +134,8 @@ Vec4 readGenericElement(const GenericArray& a, uint32_t i) {
   }
   return Vec4(v[0], v[1], v[2], v[3]);
 }
+
+namespace {
 }  // namespace
 
 std::shared_ptr<const GenericBatch> captureGenericArrays(const GlContext& c, const std::vector<uint32_t>& elements) {
@@ -227,7 +238,9 @@ GLINT_GL_API void GLAPIENTRY glVertexAttribPointer(GLuint index, GLint size, GLe
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (index >= GLuint(kMaxVertexAttribs)) return setError(c, GL_INVALID_VALUE);
     if (size < 1 || size > 4 || stride < 0) return setError(c, GL_INVALID_VALUE);
-    if (!validType(type)) return setError(c, GL_INVALID_ENUM);
+    if (!validType(type) && !packedVertexType(type)) return setError(c, GL_INVALID_ENUM);
+    // GL 3.3 section 2.8: the packed 2_10_10_10 types hold exactly four components.
+    if (packedVertexType(type) && size != 4) return setError(c, GL_INVALID_OPERATION);
     GenericArray& a = shaderState(c).generic[index];
     a.size = size;
     a.type = type;
@@ -235,6 +248,7 @@ GLINT_GL_API void GLAPIENTRY glVertexAttribPointer(GLuint index, GLint size, GLe
     a.stride = stride;
     a.pointer = pointer;
     a.buffer = c.client.arrays.arrayBuffer;
+    a.integer = false;
     ++c.stateSerial;
   });
 }

@@ -85,6 +85,8 @@ struct GenericArray {
   int stride = 0;
   const void* pointer = nullptr;
   std::shared_ptr<BufferObject> buffer;
+  GLuint divisor = 0;    // glVertexAttribDivisor (GL 3.3): a new element every `divisor` instances
+  bool integer = false;  // glVertexAttribIPointer (GL 3.0): integers reach the shader unconverted
 };
 
 // A vertex array object (GL 3.0 section 2.10): the generic arrays and the element buffer.
@@ -132,6 +134,15 @@ ShaderState& shaderState(GlContext& c);
 // Null when no shader entry point was ever called.
 inline ShaderState* shaderStateIfAny(const GlContext& c) { return static_cast<ShaderState*>(c.shaderPrivate.get()); }
 
+// shader_objects.cpp: the program named `name`, or null after recording GL 2.1 section 2.15's
+// error (INVALID_OPERATION for a shader's name, INVALID_VALUE for an unknown one).
+ProgramObject* findProgram(GlContext& c, GLuint name);
+// The GL type enum of an active uniform, and its reported name (arrays with "[0]").
+GLenum uniformGlType(const glsl::ActiveUniform& u);
+std::string reportedName(const glsl::ActiveUniform& u);
+// Copies `s` into a GL string out-parameter (at most bufSize - 1 characters and a NUL).
+void copyString(const std::string& s, GLsizei bufSize, GLsizei* length, GLchar* out);
+
 // Before a change to `p`'s uniforms or executable: waits for queued draws that read it.
 void settleProgram(GlContext& c, ProgramObject& p);
 
@@ -170,6 +181,8 @@ GLenum programDrawModeError(GlContext& c, GLenum mode);
 // AttribSlot order; generic attributes are added here) and returns true.
 bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute> attributes, uint32_t first,
                      uint32_t count, const IndexInput* indices);
+// shader_attribs.cpp: element i of a generic array as a vec4 (normalized as the array says).
+Vec4 readGenericElement(const GenericArray& a, uint32_t i);
 // draw.cpp's emitVertex: records the current generic attributes for the vertex just added to
 // the immediate-mode batch.
 void recordGenericVertex(GlContext& c);
