@@ -18,6 +18,9 @@ enum class Format : uint8_t {
   L8,        // luminance: unorm8
   I8,        // intensity: unorm8 (r = g = b = a = I)
   RGBA32F,   // 4 x float32
+  // 4 x 32-bit integers, signed or unsigned as their reader takes them (GL integer textures).
+  // Sampling copies them bit for bit into the float lanes and never filters them.
+  RGBA32I,
   Depth24,   // uint32 holding a 24-bit unorm depth in bits 0..23
   Depth32F,  // float32 depth
   Stencil8,  // uint8
@@ -32,7 +35,8 @@ constexpr int bytesPerTexel(Format format) {
     case Format::L8:
     case Format::I8:
     case Format::Stencil8: return 1;
-    case Format::RGBA32F: return 16;
+    case Format::RGBA32F:
+    case Format::RGBA32I: return 16;
     case Format::Depth24:
     case Format::Depth32F: return 4;
   }

@@ -40,6 +40,11 @@ enum class CompareFunc : uint8_t { Never, Less, Equal, LessEqual, Greater, NotEq
 // How a depth texture reads as a colour (GL_DEPTH_TEXTURE_MODE).
 enum class DepthTextureMode : uint8_t { Luminance, Intensity, Alpha };
 
+// GL 3.3 texture swizzle (section 3.8.14, ARB_texture_swizzle): where each result channel comes
+// from. Applied after the base-format rules, so GL_RED of an R8 texture is its red and GL_ALPHA
+// of it is 1.
+enum class Swizzle : uint8_t { Red, Green, Blue, Alpha, Zero, One };
+
 struct SamplerState {
   Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat, wrapR = Wrap::Repeat;
   Filter minFilter = Filter::NearestMipmapLinear;
@@ -51,6 +56,12 @@ struct SamplerState {
   bool compareEnabled = false;  // GL_COMPARE_R_TO_TEXTURE
   CompareFunc compareFunc = CompareFunc::LessEqual;
   DepthTextureMode depthMode = DepthTextureMode::Luminance;
+  std::array<Swizzle, 4> swizzle{Swizzle::Red, Swizzle::Green, Swizzle::Blue, Swizzle::Alpha};
+
+  bool swizzled() const {
+    return swizzle[0] != Swizzle::Red || swizzle[1] != Swizzle::Green || swizzle[2] != Swizzle::Blue ||
+           swizzle[3] != Swizzle::Alpha;
+  }
 };
 
 // A texture: per face (6 for cube maps, else 1) a chain of level images. Levels may be set one by
@@ -80,6 +91,8 @@ class Texture {
   // gluBuild2DMipmaps' effect), for every face.
   void generateMipmaps(int base = 0);
   // GL 1.5 section 3.8.10: the levels the sampler reads exist, have one format, and halve in size.
+  // GL 3.3 section 3.8.14 adds: an integer texture (RGBA32I) is complete only when both filters
+  // are NEAREST (minification NEAREST_MIPMAP_NEAREST too).
   bool isComplete(const SamplerState& sampler) const;
   // The last level sampling may read, q = min(p, maxLevel) of section 3.8.8 (p: the level at
   // which the base level's chain reaches 1x1x1). Meaningful for complete textures.
@@ -112,7 +125,9 @@ class Texture {
 // direction vector. The implicit variants compute the LOD from the derivatives of the coordinates
 // within each 2x2 quad (section 3.8.8, scale factor rho). Results are RGBA in [0,1] for unorm
 // formats, with the GL 1.5 rules for missing channels (L -> (L,L,L,1), A -> (0,0,0,A), ...).
-// An incomplete texture samples as (0, 0, 0, 1).
+// An incomplete texture samples as (0, 0, 0, 1) (an integer 1 in alpha for RGBA32I). RGBA32I
+// texels land bit for bit in the float lanes (the caller reinterprets them as integers), and the
+// sampler's swizzle applies to every result.
 Vec4v sample(const Texture& texture, const SamplerState& sampler, const Vec3v& coords,
              simd::Float lodBias = simd::Float(0.0f));
 Vec4v sampleLod(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lod);

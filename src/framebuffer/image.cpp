@@ -24,6 +24,7 @@ const char* formatName(Format format) {
     case Format::L8: return "L8";
     case Format::I8: return "I8";
     case Format::RGBA32F: return "RGBA32F";
+    case Format::RGBA32I: return "RGBA32I";
     case Format::Depth24: return "Depth24";
     case Format::Depth32F: return "Depth32F";
     case Format::Stencil8: return "Stencil8";

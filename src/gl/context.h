@@ -34,6 +34,7 @@
 #include "gl/feedback.h"
 #include "gl/fixed_function.h"
 #include "gl/pixel_transfer.h"
+#include "gl/texture_core.h"
 
 // Every exported GL / OSMesa function is defined with this (the library builds with hidden
 // visibility).
@@ -123,6 +124,7 @@ struct TextureObject {
   GLenum compareFunc = GL_LEQUAL;
   // Indexed [face][level].
   std::array<std::array<TextureLevelInfo, kMaxTextureLevels>, 6> levels{};
+  TextureCoreParams core;  // GL 3.x parameters (texture_core.h)
 };
 
 struct RenderbufferObject {
@@ -509,6 +511,8 @@ struct GlContext {
   // -- identity and the window-system side
   OsmesaBinding osmesa;
   std::shared_ptr<SharedObjects> shared;
+  // -- GL 3.x sampler objects and texture state (texture_core.h)
+  TextureCoreState textureCore;
   std::unique_ptr<glint::Device> device;
   std::unique_ptr<glint::Framebuffer> defaultFramebuffer;  // RGBA8 colour + depth/stencil as requested
   FrameArena frame;

@@ -5,6 +5,7 @@
 // every state change through submitPendingBatch. In GL_FEEDBACK / GL_SELECT render mode the
 // primitives go to feedback.h instead of the pipeline.
 #include "gl/draw.h"
+#include "gl/texture_formats.h"
 #include "gl/shader_state.h"
 
 #include <algorithm>
@@ -98,6 +99,7 @@ FfBaseFormat baseFormatOf(const TextureObject& t) {
     case GL_INTENSITY: return FfBaseFormat::Intensity;
     case GL_RGB: return FfBaseFormat::Rgb;
     case GL_DEPTH_COMPONENT:
+    case GL_DEPTH_STENCIL:
       return t.depthTextureMode == GL_ALPHA       ? FfBaseFormat::Alpha
              : t.depthTextureMode == GL_INTENSITY ? FfBaseFormat::Intensity
                                                   : FfBaseFormat::Luminance;
@@ -393,7 +395,11 @@ GLenum baseInternalFormat(GLenum internalFormat) {
       return GL_RGBA;
     case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
       return GL_DEPTH_COMPONENT;
-    default: return 0;
+    default: {
+      // GL 3.x formats (red, red-green, float, integer, sRGB, depth-stencil): src/gl/texture_formats.h.
+      const CoreTexFormat* core = coreTexFormat(internalFormat);
+      return core ? core->base : 0;
+    }
   }
 }
 
@@ -509,10 +515,12 @@ FixedFunctionState buildFixedFunctionState(const GlContext& c) {
     const TextureUnitState& tu = s.texture.unit[u];
     FfTextureUnit& fu = f.units[u];
     const TextureObject* t = effectiveTexture(c, u);
-    if (!t || !t->texture.isComplete(t->sampler)) continue;
+    if (!t) continue;
+    const glint::SamplerState sampler = effectiveSampler(c, u, *t);
+    if (!t->texture.isComplete(sampler)) continue;
     fu.target = highestPriorityTarget(tu.enabled[kTex1D], tu.enabled[kTex2D], tu.enabled[kTex3D], tu.enabled[kTexCube]);
     fu.texture = &t->texture;
-    fu.sampler = t->sampler;
+    fu.sampler = sampler;
     fu.baseFormat = baseFormatOf(*t);
     fu.lodBias = tu.env.lodBias;
     fu.envMode = envMode(tu.env.mode);

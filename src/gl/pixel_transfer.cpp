@@ -2,6 +2,8 @@
 // and 4.3.2; see pixel_transfer.h for who calls what).
 #include "gl/pixel_transfer.h"
 
+#include "gl/texture_formats.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -35,6 +37,17 @@ FormatInfo formatInfo(GLenum format) {
     case GL_BGR: return {3, {2, 1, 0}};
     case GL_RGBA: return {4, {0, 1, 2, 3}};
     case GL_BGRA: return {4, {2, 1, 0, 3}};
+    case GL_RG: return {2, {0, 1}};
+    case GL_RED_INTEGER: return {1, {0}};
+    case GL_GREEN_INTEGER: return {1, {1}};
+    case GL_BLUE_INTEGER: return {1, {2}};
+    case GL_ALPHA_INTEGER: return {1, {3}};
+    case GL_RG_INTEGER: return {2, {0, 1}};
+    case GL_RGB_INTEGER: return {3, {0, 1, 2}};
+    case GL_BGR_INTEGER: return {3, {2, 1, 0}};
+    case GL_RGBA_INTEGER: return {4, {0, 1, 2, 3}};
+    case GL_BGRA_INTEGER: return {4, {2, 1, 0, 3}};
+    case GL_DEPTH_STENCIL: return {2, {kSingle, kSingle}};
     default: return {};
   }
 }
@@ -48,6 +61,9 @@ struct TypeInfo {
   bool isSigned = false;
   bool isFloat = false;
   bool bitmap = false;
+  bool half = false;  // GL_HALF_FLOAT elements
+  // Packed words decoded by hand: 10F_11F_11F_REV, 5_9_9_9_REV, 24_8 and FLOAT_32_UNSIGNED_INT_24_8_REV.
+  enum class Special : uint8_t { None, R11G11B10F, Rgb9E5, Depth24Stencil8, Depth32FStencil8 } special = Special::None;
   int packedCount = 0;
   int shift[4] = {};
   int bits[4] = {};
@@ -94,6 +110,25 @@ TypeInfo typeInfo(GLenum type) {
     case GL_INT: t.size = 4; t.isSigned = true; return t;
     case GL_FLOAT: t.size = 4; t.isFloat = true; return t;
     case GL_BITMAP: t.size = 1; t.bitmap = true; return t;
+    case GL_HALF_FLOAT: t.size = 2; t.isFloat = true; t.half = true; return t;
+    case GL_UNSIGNED_INT_10F_11F_11F_REV:
+      t = packedInfo(4, true, {10, 11, 11});
+      t.special = TypeInfo::Special::R11G11B10F;
+      return t;
+    case GL_UNSIGNED_INT_5_9_9_9_REV:
+      t = packedInfo(4, true, {5, 9, 9, 9});
+      t.packedCount = 3;
+      t.special = TypeInfo::Special::Rgb9E5;
+      return t;
+    case GL_UNSIGNED_INT_24_8:
+      t = packedInfo(4, false, {24, 8});
+      t.special = TypeInfo::Special::Depth24Stencil8;
+      return t;
+    case GL_FLOAT_32_UNSIGNED_INT_24_8_REV:
+      t = packedInfo(4, false, {24, 8});
+      t.size = 8;
+      t.special = TypeInfo::Special::Depth32FStencil8;
+      return t;
     case GL_UNSIGNED_BYTE_3_3_2: return packedInfo(1, false, {3, 3, 2});
     case GL_UNSIGNED_BYTE_2_3_3_REV: return packedInfo(1, true, {2, 3, 3});
     case GL_UNSIGNED_SHORT_5_6_5: return packedInfo(2, false, {5, 6, 5});
@@ -175,6 +210,7 @@ void storeElement(uint8_t* p, int size, bool swap, uint32_t value) {
 
 // Table 2.9: unsigned c -> c / (2^b - 1); signed c -> (2c + 1) / (2^b - 1).
 float normalizedFromElement(const TypeInfo& t, uint32_t raw) {
+  if (t.half) return halfToFloat(uint16_t(raw));
   if (t.isFloat) {
     float f;
     std::memcpy(&f, &raw, 4);
@@ -191,6 +227,7 @@ float normalizedFromElement(const TypeInfo& t, uint32_t raw) {
 
 // Index formats read elements as integers (floats as they are).
 float indexFromElement(const TypeInfo& t, uint32_t raw) {
+  if (t.half) return halfToFloat(uint16_t(raw));
   if (t.isFloat) {
     float f;
     std::memcpy(&f, &raw, 4);
@@ -207,6 +244,7 @@ double roundHalfUp(double x) { return std::floor(x + 0.5); }
 
 // Table 4.7: f in [0,1] -> unsigned round((2^b - 1) f), signed round(((2^b - 1) f - 1) / 2).
 uint32_t elementFromNormalized(const TypeInfo& t, float f) {
+  if (t.half) return halfFromFloat(f);
   if (t.isFloat) {
     uint32_t raw;
     std::memcpy(&raw, &f, 4);
@@ -223,6 +261,7 @@ uint32_t elementFromNormalized(const TypeInfo& t, float f) {
 }
 
 uint32_t elementFromIndex(const TypeInfo& t, float index) {
+  if (t.half) return halfFromFloat(index);
   if (t.isFloat) {
     uint32_t raw;
     std::memcpy(&raw, &index, 4);
@@ -231,6 +270,31 @@ uint32_t elementFromIndex(const TypeInfo& t, float index) {
   // Integer types take the index's integer part, masked to the type's width (section 4.3.2).
   const int64_t i = int64_t(std::floor(index));
   return uint32_t(uint64_t(i) & (t.size == 4 ? 0xffffffffull : ((1ull << (t.size * 8)) - 1)));
+}
+
+// *_INTEGER groups carry 32-bit integer patterns in their floats.
+float floatFromPattern(uint32_t bits) {
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return f;
+}
+uint32_t patternFromFloat(float f) {
+  uint32_t bits;
+  std::memcpy(&bits, &f, 4);
+  return bits;
+}
+uint32_t integerElement(const TypeInfo& t, uint32_t raw) {
+  if (!t.isSigned) return raw;
+  return uint32_t(t.size == 1 ? int32_t(int8_t(raw)) : t.size == 2 ? int32_t(int16_t(raw)) : int32_t(raw));
+}
+// An integer value packed into an integer type, clamped to its range.
+uint32_t elementFromInteger(const TypeInfo& t, int64_t v) {
+  const int bits = t.size * 8;
+  if (t.isSigned) {
+    const int64_t lo = -(int64_t(1) << (bits - 1)), hi = (int64_t(1) << (bits - 1)) - 1;
+    return uint32_t(int32_t(std::clamp(v, lo, hi)));
+  }
+  return uint32_t(std::clamp(v, int64_t(0), (int64_t(1) << bits) - 1));
 }
 
 float lookup(const std::vector<float>& map, float c) {
@@ -269,6 +333,7 @@ PixelKind pixelKindOf(GLenum format) {
     case GL_COLOR_INDEX: return PixelKind::ColorIndex;
     case GL_DEPTH_COMPONENT: return PixelKind::Depth;
     case GL_STENCIL_INDEX: return PixelKind::Stencil;
+    case GL_DEPTH_STENCIL: return PixelKind::DepthStencil;
     default: return PixelKind::Color;
   }
 }
@@ -277,15 +342,33 @@ int formatComponentCount(GLenum format) { return formatInfo(format).count; }
 
 bool isPackedType(GLenum type) { return typeInfo(type).packed; }
 
+// Mesa's order (the oracle's): DEPTH_STENCIL with a non-depth-stencil type, then the packed types'
+// formats (INVALID_OPERATION), then the types each format takes (INVALID_ENUM). *_INTEGER formats
+// take the six integer types and the packed types of their component count (GL 3.3 Table 3.5).
 GLenum validateFormatType(GLenum format, GLenum type) {
   const FormatInfo f = formatInfo(format);
   const TypeInfo t = typeInfo(type);
-  if (f.count == 0 || !t.valid) return GL_INVALID_ENUM;
+  const bool integer = isIntegerPixelFormat(format);
+  const bool depthStencilType = t.special == TypeInfo::Special::Depth24Stencil8 || t.special == TypeInfo::Special::Depth32FStencil8;
+  if (format == GL_DEPTH_STENCIL && !depthStencilType) return GL_INVALID_ENUM;
   if (t.bitmap && format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX) return GL_INVALID_ENUM;
+  if (depthStencilType) return format == GL_DEPTH_STENCIL ? GL_NO_ERROR : GL_INVALID_OPERATION;
+  if (t.special == TypeInfo::Special::R11G11B10F || t.special == TypeInfo::Special::Rgb9E5)
+    return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
   if (t.packed) {
     // Table 3.8: three-component packed types pair with RGB, four-component ones with RGBA/BGRA.
-    if (t.packedCount == 3 && format != GL_RGB) return GL_INVALID_OPERATION;
-    if (t.packedCount == 4 && format != GL_RGBA && format != GL_BGRA) return GL_INVALID_OPERATION;
+    if (t.packedCount == 3 && format != GL_RGB && format != GL_RGB_INTEGER) return GL_INVALID_OPERATION;
+    if (t.packedCount == 4 && format != GL_RGBA && format != GL_BGRA && format != GL_RGBA_INTEGER && format != GL_BGRA_INTEGER)
+      return GL_INVALID_OPERATION;
+  }
+  if (f.count == 0 || !t.valid) return GL_INVALID_ENUM;
+  if (integer) {
+    if (t.isFloat) return GL_INVALID_ENUM;
+    if (t.packed && format != GL_RGB_INTEGER && format != GL_BGR_INTEGER && format != GL_RGBA_INTEGER &&
+        format != GL_BGRA_INTEGER)
+      return GL_INVALID_ENUM;
+  } else if (t.packed && format != GL_RGB && format != GL_RGBA && format != GL_BGRA) {
+    return GL_INVALID_ENUM;
   }
   return GL_NO_ERROR;
 }
@@ -344,6 +427,7 @@ bool unpackImage(const PixelStoreModes& store, const PixelTransferState& transfe
   const PixelKind kind = pixelKindOf(format);
   const Layout l = computeLayout(store, t, f.count, w, h, options.image3D);
   const uint8_t* base = static_cast<const uint8_t*>(data);
+  const bool integer = isIntegerPixelFormat(format);
 
   size_t o = 0;
   for (int z = 0; z < d; ++z)
@@ -357,17 +441,29 @@ bool unpackImage(const PixelStoreModes& store, const PixelTransferState& transfe
           elements[0] = float((byte >> shift) & 1);
         } else {
           const uint8_t* p = base + l.groupOffset(x, y, z);
-          if (t.packed) {
+          if (t.special == TypeInfo::Special::Depth32FStencil8) {
+            elements[0] = normalizedFromElement(typeInfo(GL_FLOAT), loadElement(p, 4, store.swapBytes));
+            elements[1] = float(loadElement(p + 4, 4, store.swapBytes) & 0xffu);
+          } else if (t.special == TypeInfo::Special::Depth24Stencil8) {
+            const uint32_t raw = loadElement(p, 4, store.swapBytes);
+            elements[0] = float(double(raw >> 8) / 16777215.0);
+            elements[1] = float(raw & 0xffu);
+          } else if (t.special == TypeInfo::Special::R11G11B10F || t.special == TypeInfo::Special::Rgb9E5) {
+            const uint32_t raw = loadElement(p, 4, store.swapBytes);
+            const Vec4 v = t.special == TypeInfo::Special::Rgb9E5 ? decodeRgb9E5(raw) : decodeR11G11B10F(raw);
+            for (int i = 0; i < 3; ++i) elements[i] = v[i];
+          } else if (t.packed) {
             const uint32_t raw = loadElement(p, t.size, store.swapBytes);
             for (int i = 0; i < t.packedCount; ++i) {
               const uint32_t mask = (1u << t.bits[i]) - 1u;
-              elements[i] = float((raw >> t.shift[i]) & mask) / float(mask);
+              elements[i] = integer ? floatFromPattern((raw >> t.shift[i]) & mask) : float((raw >> t.shift[i]) & mask) / float(mask);
             }
           } else {
             for (int i = 0; i < f.count; ++i) {
               const uint32_t raw = loadElement(p + i * t.size, t.size, store.swapBytes);
-              elements[i] = kind == PixelKind::Color || kind == PixelKind::Depth ? normalizedFromElement(t, raw)
-                                                                                : indexFromElement(t, raw);
+              elements[i] = integer ? floatFromPattern(integerElement(t, raw))
+                            : kind == PixelKind::Color || kind == PixelKind::Depth ? normalizedFromElement(t, raw)
+                                                                                   : indexFromElement(t, raw);
             }
           }
         }
@@ -375,7 +471,11 @@ bool unpackImage(const PixelStoreModes& store, const PixelTransferState& transfe
         Vec4& g = out[o];
         switch (kind) {
           case PixelKind::Color: {
-            g = Vec4{0.0f, 0.0f, 0.0f, 1.0f};
+            g = Vec4{0.0f, 0.0f, 0.0f, integer ? floatFromPattern(1) : 1.0f};
+            if (integer) {
+              for (int i = 0; i < f.count; ++i) g[f.dest[i]] = elements[i];
+              break;
+            }
             for (int i = 0; i < f.count; ++i) {
               if (f.dest[i] == kLum) {
                 g.x = g.y = g.z = elements[i];
@@ -410,6 +510,15 @@ bool unpackImage(const PixelStoreModes& store, const PixelTransferState& transfe
             g = Vec4{index, 0.0f, 0.0f, 1.0f};
             break;
           }
+          case PixelKind::DepthStencil: {
+            float depth = elements[0], index = elements[1];
+            if (options.applyTransfer) {
+              depth = transferDepth(transfer, depth);
+              index = transferStencilIndex(transfer, index);
+            }
+            g = Vec4{std::clamp(depth, 0.0f, 1.0f), index, 0.0f, 1.0f};
+            break;
+          }
         }
       }
   return true;
@@ -430,6 +539,7 @@ bool packImage(const PixelStoreModes& store, const PixelTransferState& transfer,
   const PixelKind kind = pixelKindOf(format);
   const Layout l = computeLayout(store, t, f.count, w, h, options.image3D);
   uint8_t* base = static_cast<uint8_t*>(data);
+  const bool integer = isIntegerPixelFormat(format);
 
   size_t o = 0;
   for (int z = 0; z < d; ++z)
@@ -453,11 +563,54 @@ bool packImage(const PixelStoreModes& store, const PixelTransferState& transfer,
       for (int x = 0; x < w; ++x, ++o) {
         uint8_t* p = base + l.groupOffset(x, y, z);
         float elements[4] = {};
+        if (integer) {
+          // Integer groups: each component's value into the type, clamped to its range.
+          auto value = [&](int channel) {
+            const uint32_t bits = patternFromFloat(in[o][channel]);
+            return options.integerSigned ? int64_t(int32_t(bits)) : int64_t(bits);
+          };
+          if (t.packed) {
+            uint32_t raw = 0;
+            for (int i = 0; i < t.packedCount; ++i) {
+              const uint32_t mask = (1u << t.bits[i]) - 1u;
+              raw |= uint32_t(std::clamp(value(f.dest[i]), int64_t(0), int64_t(mask))) << t.shift[i];
+            }
+            storeElement(p, t.size, store.swapBytes, raw);
+          } else {
+            for (int i = 0; i < f.count; ++i)
+              storeElement(p + i * t.size, t.size, store.swapBytes, elementFromInteger(t, value(f.dest[i])));
+          }
+          continue;
+        }
+        if (kind == PixelKind::DepthStencil) {
+          float depth = in[o].x, index = in[o].y;
+          if (options.applyTransfer) {
+            depth = transferDepth(transfer, depth);
+            index = transferStencilIndex(transfer, index);
+          }
+          depth = std::clamp(depth, 0.0f, 1.0f);
+          const uint32_t stencil = uint32_t(int64_t(std::floor(index)) & 0xff);
+          if (t.special == TypeInfo::Special::Depth32FStencil8) {
+            storeElement(p, 4, store.swapBytes, patternFromFloat(depth));
+            storeElement(p + 4, 4, store.swapBytes, stencil);
+          } else {
+            const uint32_t d = uint32_t(std::nearbyint(double(depth) * 16777215.0));
+            storeElement(p, 4, store.swapBytes, (d << 8) | stencil);
+          }
+          continue;
+        }
+        if (t.special == TypeInfo::Special::R11G11B10F || t.special == TypeInfo::Special::Rgb9E5) {
+          Vec4 c = in[o];
+          if (options.applyTransfer) c = transferColor(transfer, c);
+          storeElement(p, 4, store.swapBytes, t.special == TypeInfo::Special::Rgb9E5 ? encodeRgb9E5(c) : encodeR11G11B10F(c));
+          continue;
+        }
         switch (kind) {
           case PixelKind::Color: {
             Vec4 c = in[o];
             if (options.applyTransfer) c = transferColor(transfer, c);
-            c = clamp(c, 0.0f, 1.0f);
+            // GL 3.0 section 4.3.2: float and half-float types take colours unclamped.
+            if (options.clampColor || !t.isFloat) c = clamp(c, 0.0f, 1.0f);
             for (int i = 0; i < f.count; ++i) {
               if (f.dest[i] == kLum) {
                 // Section 4.3.2: L = R + G + B, clamped; glGetTexImage takes L from R (6.1.4).
@@ -480,7 +633,8 @@ bool packImage(const PixelStoreModes& store, const PixelTransferState& transfer,
             elements[0] = index;
             break;
           }
-          case PixelKind::ColorIndex: break;
+          case PixelKind::ColorIndex:
+          case PixelKind::DepthStencil: break;
         }
         if (t.packed) {
           uint32_t raw = 0;

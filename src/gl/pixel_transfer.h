@@ -101,7 +101,7 @@ struct PixelState {
 // Formats and types
 
 // What a pixel format carries.
-enum class PixelKind : uint8_t { Color, ColorIndex, Depth, Stencil };
+enum class PixelKind : uint8_t { Color, ColorIndex, Depth, Stencil, DepthStencil };
 PixelKind pixelKindOf(GLenum format);
 // Number of components per group for `format` (0 for an unknown format).
 int formatComponentCount(GLenum format);
@@ -130,7 +130,11 @@ struct UnpackOptions {
 //   colour formats -> RGBA (missing R,G,B = 0, A = 1; luminance copied to R, G, B);
 //   COLOR_INDEX    -> RGBA through the index maps (indexToRgba), else the index in x;
 //   DEPTH_COMPONENT-> depth in x (scaled, biased, clamped to [0,1]);
-//   STENCIL_INDEX  -> stencil index in x (shifted, offset, mapped).
+//   STENCIL_INDEX  -> stencil index in x (shifted, offset, mapped);
+//   DEPTH_STENCIL  -> depth in x, stencil index in y;
+//   *_INTEGER      -> each component's value as a 32-bit integer pattern in the float (signed
+//                     types sign-extended, unsigned ones zero-extended; missing G, B = 0, A = 1),
+//                     no transfer, no clamping (GL 3.3 section 3.7.4).
 // out[(z * h + y) * w + x], row y = 0 first (bottom-up, as GL reads client memory). Returns false
 // and sets *error on an invalid format/type pair (nothing written).
 bool unpackImage(const PixelStoreModes& store, const PixelTransferState& transfer, int w, int h, int d,
@@ -141,6 +145,8 @@ struct PackOptions {
   bool applyTransfer = true;     // glReadPixels applies transfer; glGetTexImage does not
   bool luminanceFromRed = false;  // glGetTexImage: L = R (section 6.1.4); ReadPixels: L = R+G+B
   bool image3D = false;
+  bool integerSigned = false;  // *_INTEGER formats: the groups' 32-bit patterns are signed integers
+  bool clampColor = true;      // float colour sources (float textures, GL 3.0) are packed unclamped
 };
 
 // Writes w x h x d groups from `in` (layout as unpackImage's output: RGBA, or depth / stencil in x)

@@ -291,6 +291,9 @@ void transferGroups(const PixelTransferState& t, GLenum format, std::vector<Vec4
     case PixelKind::Stencil:
       for (Vec4& g : groups) g.x = transferStencilIndex(t, g.x);
       break;
+    case PixelKind::DepthStencil:
+      for (Vec4& g : groups) g = {std::clamp(transferDepth(t, g.x), 0.0f, 1.0f), transferStencilIndex(t, g.y), 0.0f, 1.0f};
+      break;
   }
 }
 
@@ -632,6 +635,8 @@ GLINT_GL_API void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum 
     const PixelKind kind = pixelKindOf(format);
     if (kind == PixelKind::Depth && !hasDepth(c)) return setError(c, GL_INVALID_OPERATION);
     if (kind == PixelKind::Stencil && !hasStencil(c)) return setError(c, GL_INVALID_OPERATION);
+    // GL_DEPTH_STENCIL groups (GL 3.0) are accepted but not drawn.
+    if (kind == PixelKind::DepthStencil) return (!hasDepth(c) || !hasStencil(c)) ? setError(c, GL_INVALID_OPERATION) : void();
     const RasterPosState& r = c.pixels.raster;
     if (!r.valid) return;
     if (c.feedback.renderMode != GL_RENDER) {
@@ -658,11 +663,19 @@ GLINT_GL_API void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsiz
     const PixelKind kind = pixelKindOf(format);
     if (kind == PixelKind::Depth && !(fb && fb->depth())) return setError(c, GL_INVALID_OPERATION);
     if (kind == PixelKind::Stencil && !(fb && fb->stencil())) return setError(c, GL_INVALID_OPERATION);
+    if (kind == PixelKind::DepthStencil && !(fb && fb->depth() && fb->stencil())) return setError(c, GL_INVALID_OPERATION);
     if (!fb || !pixels || width == 0 || height == 0) return;
     flushRendering(c);
-    const glint::Image* img = kind == PixelKind::Color ? readColorImage(c) : kind == PixelKind::Depth ? fb->depth() : fb->stencil();
-    const std::vector<Vec4> groups = readRect(img, kind, x, y, width, height);
-    packImage(c.pixels.pack, c.pixels.transfer, width, height, 1, format, type, groups.data(), pixels, &e);
+    const glint::Image* img = kind == PixelKind::Color ? readColorImage(c) : kind == PixelKind::Stencil ? fb->stencil() : fb->depth();
+    std::vector<Vec4> groups = readRect(img, kind == PixelKind::DepthStencil ? PixelKind::Depth : kind, x, y, width, height);
+    if (kind == PixelKind::DepthStencil) {
+      const std::vector<Vec4> stencil = readRect(fb->stencil(), PixelKind::Stencil, x, y, width, height);
+      for (size_t i = 0; i < groups.size(); ++i) groups[i].y = stencil[i].x;
+    }
+    PackOptions o;
+    // GL 3.0 CLAMP_READ_COLOR's default, FIXED_ONLY: float colour buffers read back unclamped.
+    o.clampColor = !(img && img->format() == glint::Format::RGBA32F);
+    packImage(c.pixels.pack, c.pixels.transfer, width, height, 1, format, type, groups.data(), pixels, &e, o);
   });
 }
 

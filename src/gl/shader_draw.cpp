@@ -107,11 +107,13 @@ void bindSamplers(GlContext& c, ProgramObject& p) {
       if (!t) continue;
       c.frame.keepAlive.push_back(t);
       const size_t u8 = size_t(unit);
-      if (p.unitTexture[u8] == &t->texture && std::memcmp(&p.unitSampler[u8], &t->sampler, sizeof(SamplerState)) == 0) continue;
+      // A sampler object bound to the unit overrides the texture's sampling state (GL 3.3).
+      const SamplerState sampler = effectiveSampler(c, unit, *t);
+      if (p.unitTexture[u8] == &t->texture && std::memcmp(&p.unitSampler[u8], &sampler, sizeof(SamplerState)) == 0) continue;
       settleProgram(c, p);
-      p.program->bindTexture(unit, &t->texture, t->sampler);
+      p.program->bindTexture(unit, &t->texture, sampler);
       p.unitTexture[u8] = &t->texture;
-      p.unitSampler[u8] = t->sampler;
+      p.unitSampler[u8] = sampler;
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include "gl/draw.h"
 #include "gl/state.h"
+#include "gl/texture_formats.h"
 
 namespace glint::gl {
 namespace {
@@ -34,6 +35,7 @@ bool isProxy(GLenum t) {
 }
 
 glint::Format imageFormat(GLenum internalFormat) {
+  if (const CoreTexFormat* core = coreTexFormat(internalFormat)) return core->storage;
   switch (baseInternalFormat(internalFormat)) {
     case GL_ALPHA: return glint::Format::A8;
     case GL_LUMINANCE: return glint::Format::L8;
@@ -56,7 +58,7 @@ void storeTexel(uint8_t* p, glint::Format f, const glint::Vec4& v) {
     case glint::Format::LA8: p[0] = unorm8(v.x), p[1] = unorm8(v.w); break;
     case glint::Format::A8: p[0] = unorm8(v.w); break;
     case glint::Format::L8: case glint::Format::I8: p[0] = unorm8(v.x); break;
-    case glint::Format::RGBA32F: std::memcpy(p, &v, 16); break;
+    case glint::Format::RGBA32F: case glint::Format::RGBA32I: std::memcpy(p, &v, 16); break;
     case glint::Format::Depth24: {
       uint32_t d = uint32_t(std::lround(double(std::clamp(v.x, 0.0f, 1.0f)) * 16777215.0));
       std::memcpy(p, &d, 4);
@@ -75,12 +77,62 @@ glint::Vec4 loadTexel(const uint8_t* p, glint::Format f) {
     case glint::Format::A8: return {0.0f, 0.0f, 0.0f, u(p[0])};
     case glint::Format::L8: return {u(p[0]), u(p[0]), u(p[0]), 1.0f};
     case glint::Format::I8: return {u(p[0]), u(p[0]), u(p[0]), u(p[0])};
-    case glint::Format::RGBA32F: { glint::Vec4 v; std::memcpy(&v, p, 16); return v; }
+    case glint::Format::RGBA32F: case glint::Format::RGBA32I: { glint::Vec4 v; std::memcpy(&v, p, 16); return v; }
     case glint::Format::Depth24: { uint32_t d; std::memcpy(&d, p, 4); return {(d & 0xffffff) / 16777215.0f, 0, 0, 1}; }
     case glint::Format::Depth32F: { float d; std::memcpy(&d, p, 4); return {d, 0, 0, 1}; }
     case glint::Format::Stencil8: return {float(p[0]), 0, 0, 1};
   }
   return {0, 0, 0, 1};
+}
+
+bool isDepthBase(GLenum base) { return base == GL_DEPTH_COMPONENT || base == GL_DEPTH_STENCIL; }
+
+// Stores one unpacked group into a level texel of `internalFormat`: GL 3.x formats round it to
+// their precision first (integers clamp, from a signed or unsigned source type); depth-stencil
+// formats keep the stencil index (the group's y) in Depth24's bits 24-31.
+void storeGroup(uint8_t* p, glint::Format f, const CoreTexFormat* core, bool sourceSigned, glint::Vec4 v) {
+  if (!core) return storeTexel(p, f, v);
+  const glint::Vec4 stored = storedTexel(*core, v, sourceSigned);
+  storeTexel(p, f, stored);
+  if (core->kind == TexelKind::DepthStencil && f == glint::Format::Depth24) {
+    const uint32_t stencil = uint32_t(int64_t(std::floor(v.y)) & 0xff);
+    p[3] = uint8_t(stencil);
+  }
+}
+
+// A level texel as glGetTexImage reads it (sRGB re-encoded; the stencil index in y).
+glint::Vec4 readGroup(const uint8_t* p, glint::Format f, const CoreTexFormat* core) {
+  glint::Vec4 v = loadTexel(p, f);
+  if (!core) return v;
+  if (core->kind == TexelKind::DepthStencil && f == glint::Format::Depth24) v.y = float(p[3]);
+  else if (core->kind == TexelKind::DepthStencil) v.y = 0.0f;
+  return readbackTexel(*core, v);
+}
+
+bool isSignedType(GLenum type) { return type == GL_BYTE || type == GL_SHORT || type == GL_INT; }
+
+// How glTexImage / glTexSubImage unpack for an internal format: float and signed normalized
+// formats keep values outside [0, 1] (GL 3.0 section 3.8.1; snorm clamps to [-1, 1] when stored),
+// integer formats take their groups untouched.
+UnpackOptions unpackOptionsFor(const CoreTexFormat* core, int dims) {
+  UnpackOptions o;
+  o.image3D = dims == 3;
+  if (core && core->kind != TexelKind::Unorm && core->kind != TexelKind::Depth && core->kind != TexelKind::DepthStencil)
+    o.clampColor = false;
+  if (core && isIntegerKind(core->kind)) o.applyTransfer = false;
+  return o;
+}
+
+// GL 3.3 section 3.8.3: INVALID_OPERATION when an integer internal format meets a non-integer
+// pixel format or the other way round, or when exactly one of them is a depth (or depth-stencil)
+// format.
+bool formatsAgree(GLenum internalFormat, GLenum format) {
+  const CoreTexFormat* core = coreTexFormat(internalFormat);
+  const bool integerInternal = core && isIntegerKind(core->kind);
+  if (integerInternal != isIntegerPixelFormat(format)) return false;
+  const bool depthInternal = isDepthBase(baseInternalFormat(internalFormat));
+  const bool depthFormat = format == GL_DEPTH_COMPONENT || format == GL_DEPTH_STENCIL;
+  return depthInternal == depthFormat;
 }
 
 bool isPowerOfTwo(int v) { return v > 0 && (v & (v - 1)) == 0; }
@@ -90,12 +142,37 @@ bool validSize(int size, int border, int maxSize) {
   int inner = size - 2 * border;
   return size >= 0 && inner >= 0 && (inner == 0 || isPowerOfTwo(inner)) && inner <= maxSize;
 }
+}  // namespace
+
+// Mipmap generation averages in the storage's precision; GL 3.x formats stored wider (half floats,
+// 16-bit, packed floats, sRGB) are rounded back to their own precision, level by level.
+void roundGeneratedLevels(TextureObject& t, int base) {
+  for (int f = 0; f < t.texture.faceCount(); ++f) {
+    const CoreTexFormat* core = coreTexFormat(t.levels[f][std::clamp(base, 0, kMaxTextureLevels - 1)].internalFormat);
+    if (!core || core->storage != glint::Format::RGBA32F || core->rounding == TexelRounding::None) continue;
+    for (int l = base + 1; l < t.texture.levelCount(); ++l) {
+      glint::Image& img = t.texture.level(l, f);
+      if (img.format() != glint::Format::RGBA32F) continue;
+      for (int z = 0; z < img.depth(); ++z)
+        for (int y = 0; y < img.height(); ++y)
+          for (int x = 0; x < img.width(); ++x) {
+            glint::Vec4 v = loadTexel(img.texel(x, y, z), img.format());
+            if (core->rounding == TexelRounding::Srgb8) v = readbackTexel(*core, v);
+            storeTexel(img.texel(x, y, z), img.format(), storedTexel(*core, v, false));
+          }
+    }
+  }
+}
+
+namespace {
+
 int maxLevelsFor(int ti) { return ti == kTex3D ? kMax3DTextureLevels : kMaxTextureLevels; }
 int maxSizeFor(int ti) { return 1 << (maxLevelsFor(ti) - 1); }
 
 void regenerateMipmaps(TextureObject& t, int face) {
   if (t.generateMipmap && t.sampler.baseLevel == 0) {
     t.texture.generateMipmaps(t.sampler.baseLevel);
+    roundGeneratedLevels(t, t.sampler.baseLevel);
     int w = t.levels[face][0].width, h = t.levels[face][0].height, d = t.levels[face][0].depth;
     for (int f = 0; f < t.texture.faceCount(); ++f)
       for (int l = 1; l < kMaxTextureLevels && l < t.texture.levelCount(); ++l) {
@@ -128,8 +205,8 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
   if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) {
     if (format == GL_STENCIL_INDEX) return setError(c, GL_INVALID_ENUM);
   }
-  if ((base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) return setError(c, GL_INVALID_OPERATION);
-  if (base == GL_DEPTH_COMPONENT && dims == 3) return setError(c, GL_INVALID_OPERATION);
+  if (!formatsAgree(GLenum(internalFormat), format)) return setError(c, GL_INVALID_OPERATION);
+  if (isDepthBase(base) && dims == 3) return setError(c, GL_INVALID_OPERATION);
   if (level < 0 || level >= maxLevelsFor(ti)) return setError(c, GL_INVALID_VALUE);
   if (border < 0 || border > 1) return setError(c, GL_INVALID_VALUE);
   int maxSize = maxSizeFor(ti) >> level;
@@ -158,11 +235,11 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
   info.depth = id;
   info.border = 0;
   std::vector<glint::Vec4> texels;
+  const CoreTexFormat* core = coreTexFormat(GLenum(internalFormat));
   if (pixels || c.client.arrays.elementArrayBuffer) {
     GLenum err = GL_NO_ERROR;
     // Section 3.8.1: SKIP_IMAGES and IMAGE_HEIGHT apply to 3D images only.
-    UnpackOptions o;
-    o.image3D = dims == 3;
+    UnpackOptions o = unpackOptionsFor(core, dims);
     if (!unpackImage(c.pixels.unpack, c.pixels.transfer, w, h, d, format, type, pixels, texels, &err, o))
       return setError(c, err);
   }
@@ -176,7 +253,7 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
         uint8_t* row = img.texel(0, y, z);
         for (int x = 0; x < iw; ++x) {
           size_t src = (size_t(z + (dims >= 3 ? border : 0)) * h + size_t(y + (dims >= 2 ? border : 0))) * w + size_t(x + border);
-          storeTexel(row + x * bpt, f, texels[src]);
+          storeGroup(row + x * bpt, f, core, isSignedType(type), texels[src]);
         }
       }
   } else if (iw > 0 && ih > 0 && id > 0) {
@@ -211,13 +288,12 @@ void texSubImage(GlContext& c, int dims, GLenum target, GLint level, GLint xoff,
       (dims >= 2 && (yoff < -b || int64_t(yoff) + h > info.height - b)) ||
       (dims >= 3 && (zoff < -b || int64_t(zoff) + d > info.depth - b)))
     return setError(c, GL_INVALID_VALUE);
-  if ((baseInternalFormat(info.internalFormat) == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT))
-    return setError(c, GL_INVALID_OPERATION);
+  if (!formatsAgree(info.internalFormat, format)) return setError(c, GL_INVALID_OPERATION);
   if (w == 0 || h == 0 || d == 0) return;
   std::vector<glint::Vec4> texels;
   GLenum err = GL_NO_ERROR;
-  UnpackOptions o;
-  o.image3D = dims == 3;
+  const CoreTexFormat* core = coreTexFormat(info.internalFormat);
+  UnpackOptions o = unpackOptionsFor(core, dims);
   if (!unpackImage(c.pixels.unpack, c.pixels.transfer, w, h, d, format, type, pixels, texels, &err, o))
     return setError(c, err);
   flushRendering(c);
@@ -228,7 +304,7 @@ void texSubImage(GlContext& c, int dims, GLenum target, GLint level, GLint xoff,
       for (int x = 0; x < w; ++x) {
         int tx = xoff + x, ty = yoff + y, tz = zoff + z;
         if (tx < 0 || ty < 0 || tz < 0 || tx >= img.width() || ty >= img.height() || tz >= img.depth()) continue;
-        storeTexel(img.texel(tx, ty, tz), img.format(), texels[(size_t(z) * h + y) * w + x]);
+        storeGroup(img.texel(tx, ty, tz), img.format(), core, isSignedType(type), texels[(size_t(z) * h + y) * w + x]);
       }
   (void)bpt;
   if (level == t->sampler.baseLevel) regenerateMipmaps(*t, face);
@@ -477,7 +553,7 @@ GLINT_GL_API void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum
     if (target == GL_PROXY_TEXTURE_2D || target == GL_TEXTURE_CUBE_MAP || targetIndex(target) < 0 || targetIndex(target) == kTex1D ||
         targetIndex(target) == kTex3D)
       return setError(c, GL_INVALID_ENUM);
-    bool depth = baseInternalFormat(internalFormat) == GL_DEPTH_COMPONENT;
+    bool depth = isDepthBase(baseInternalFormat(internalFormat));
     std::vector<glint::Vec4> px;
     if (width < 0 || height < 0 || copySizeTooLarge(width, height)) return setError(c, GL_INVALID_VALUE);
     if (!readFramebufferRect(c, x, y, width, height, depth, px)) return setError(c, GL_INVALID_OPERATION);
@@ -516,7 +592,7 @@ void copySub(GlContext& c, int dims, GLenum target, GLint level, GLint xo, GLint
   if (!t || isProxy(target)) return setError(c, GL_INVALID_ENUM);
   int face = faceOf(target);
   if (level < 0 || level >= kMaxTextureLevels) return setError(c, GL_INVALID_VALUE);
-  bool depth = baseInternalFormat(t->levels[face][level].internalFormat) == GL_DEPTH_COMPONENT;
+  bool depth = isDepthBase(baseInternalFormat(t->levels[face][level].internalFormat));
   std::vector<glint::Vec4> px;
   if (w < 0 || h < 0 || copySizeTooLarge(w, h)) return setError(c, GL_INVALID_VALUE);
   if (!readFramebufferRect(c, x, y, w, h, depth, px)) return setError(c, GL_INVALID_OPERATION);
@@ -556,6 +632,18 @@ GLINT_GL_API void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum fo
     if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) return setError(c, GL_INVALID_ENUM);
     int face = faceOf(target);
     if (level >= t->texture.levelCount()) return;
+    const GLenum internalFormat = t->levels[face][level].internalFormat;
+    const CoreTexFormat* core = coreTexFormat(internalFormat);
+    // GL 3.3 section 6.1.4: the format must suit the image (integer with integer, depth with
+    // depth, depth-stencil only for depth-stencil images).
+    if (!t->texture.level(level, face).empty()) {
+      const GLenum base = baseInternalFormat(internalFormat);
+      const bool integerImage = core && isIntegerKind(core->kind);
+      if (integerImage != isIntegerPixelFormat(format) || (format == GL_DEPTH_COMPONENT && !isDepthBase(base)) ||
+          (format == GL_DEPTH_STENCIL && base != GL_DEPTH_STENCIL) ||
+          (isDepthBase(base) && format != GL_DEPTH_COMPONENT && format != GL_DEPTH_STENCIL))
+        return setError(c, GL_INVALID_OPERATION);
+    }
     flushRendering(c);
     const glint::Image& img = t->texture.level(level, face);
     if (img.empty()) return;
@@ -563,11 +651,13 @@ GLINT_GL_API void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum fo
     size_t i = 0;
     for (int z = 0; z < img.depth(); ++z)
       for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x) px[i++] = loadTexel(img.texel(x, y, z), img.format());
+        for (int x = 0; x < img.width(); ++x) px[i++] = readGroup(img.texel(x, y, z), img.format(), core);
     PackOptions o;
     o.applyTransfer = false;
     o.luminanceFromRed = true;
     o.image3D = target == GL_TEXTURE_3D;
+    o.integerSigned = core && core->kind == TexelKind::Int;
+    o.clampColor = !(core && (core->kind == TexelKind::Float || core->kind == TexelKind::Snorm));
     GLenum err = GL_NO_ERROR;
     if (!packImage(c.pixels.pack, c.pixels.transfer, img.width(), img.height(), img.depth(), format, type, px.data(), pixels, &err, o))
       setError(c, err);
@@ -664,9 +754,9 @@ GLINT_GL_ALIAS(glCompressedTexSubImage3DARB, glCompressedTexSubImage3D);
 GLINT_GL_ALIAS(glGetCompressedTexImageARB, glGetCompressedTexImage);
 
 // ---------------------------------------------------------------------------------------------
-// Parameters
+// Parameters (the enum conversions are shared with sampler objects, texture_core.h)
 
-namespace {
+namespace glint::gl {
 
 bool wrapOf(GLenum v, glint::Wrap* out) {
   switch (v) {
@@ -708,9 +798,29 @@ GLenum filterEnum(glint::Filter f) {
   return kE[int(f)];
 }
 
-int texParamCount(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1; }
+bool swizzleOf(GLenum v, glint::Swizzle* out) {
+  switch (v) {
+    case GL_RED: *out = glint::Swizzle::Red; return true;
+    case GL_GREEN: *out = glint::Swizzle::Green; return true;
+    case GL_BLUE: *out = glint::Swizzle::Blue; return true;
+    case GL_ALPHA: *out = glint::Swizzle::Alpha; return true;
+    case GL_ZERO: *out = glint::Swizzle::Zero; return true;
+    case GL_ONE: *out = glint::Swizzle::One; return true;
+    default: return false;
+  }
+}
+GLenum swizzleEnum(glint::Swizzle w) {
+  static constexpr GLenum kE[] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_ZERO, GL_ONE};
+  return kE[int(w)];
+}
 
-void texParameter(GlContext& c, GLenum target, GLenum pname, const float* v) {
+}  // namespace glint::gl
+
+namespace {
+
+int texParamCount(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA ? 4 : 1; }
+
+void texParameter(GlContext& c, GLenum target, GLenum pname, const float* v, const GLint* borderWords) {
   if (!beginStateChange(c)) return;
   int ti = targetIndex(target);
   if (ti < 0 || isProxy(target) || (ti == kTexCube && target != GL_TEXTURE_CUBE_MAP)) return setError(c, GL_INVALID_ENUM);
@@ -724,7 +834,19 @@ void texParameter(GlContext& c, GLenum target, GLenum pname, const float* v) {
     case GL_TEXTURE_MIN_FILTER: if (!filterOf(e, true, &s.minFilter)) return setError(c, GL_INVALID_ENUM); break;
     case GL_TEXTURE_MAG_FILTER: if (!filterOf(e, false, &s.magFilter)) return setError(c, GL_INVALID_ENUM); break;
     case GL_TEXTURE_BORDER_COLOR:
+      if (borderWords) {
+        // glTexParameterIiv / Iuiv: the words as given, read as integers by integer textures.
+        std::memcpy(&s.borderColor, borderWords, sizeof s.borderColor);
+        break;
+      }
       s.borderColor = {std::clamp(v[0], 0.0f, 1.0f), std::clamp(v[1], 0.0f, 1.0f), std::clamp(v[2], 0.0f, 1.0f), std::clamp(v[3], 0.0f, 1.0f)};
+      break;
+    case GL_TEXTURE_SWIZZLE_R: case GL_TEXTURE_SWIZZLE_G: case GL_TEXTURE_SWIZZLE_B: case GL_TEXTURE_SWIZZLE_A:
+      if (!swizzleOf(e, &s.swizzle[pname - GL_TEXTURE_SWIZZLE_R])) return setError(c, GL_INVALID_ENUM);
+      break;
+    case GL_TEXTURE_SWIZZLE_RGBA:
+      for (int i = 0; i < 4; ++i)
+        if (!swizzleOf(enumFromFloat(v[i]), &s.swizzle[size_t(i)])) return setError(c, GL_INVALID_ENUM);
       break;
     case GL_TEXTURE_PRIORITY: t.priority = std::clamp(v[0], 0.0f, 1.0f); break;
     case GL_TEXTURE_MIN_LOD: s.minLod = v[0]; break;
@@ -772,17 +894,35 @@ GLINT_GL_API void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const
   if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < texParamCount(pname); ++i) v[i] = params[i];
-  listable([=](GlContext& c) { texParameter(c, target, pname, v.data()); });
+  listable([=](GlContext& c) { texParameter(c, target, pname, v.data(), nullptr); });
 }
 GLINT_GL_API void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
   if (!currentContext()) return;
   std::array<float, 4> v{};
   for (int i = 0; i < texParamCount(pname); ++i)
     v[i] = pname == GL_TEXTURE_BORDER_COLOR ? normalizedFrom(params[i]) : float(params[i]);
-  listable([=](GlContext& c) { texParameter(c, target, pname, v.data()); });
+  listable([=](GlContext& c) { texParameter(c, target, pname, v.data(), nullptr); });
 }
+// GL 3.0: as glTexParameteriv, except that the border colour is taken as integer words.
+GLINT_GL_API void GLAPIENTRY glTexParameterIiv(GLenum target, GLenum pname, const GLint* params) {
+  if (!currentContext()) return;
+  std::array<float, 4> v{};
+  std::array<GLint, 4> words{};
+  for (int i = 0; i < texParamCount(pname); ++i) v[i] = float(words[size_t(i)] = params[i]);
+  const bool border = pname == GL_TEXTURE_BORDER_COLOR;
+  listable([=](GlContext& c) { texParameter(c, target, pname, v.data(), border ? words.data() : nullptr); });
+}
+GLINT_GL_API void GLAPIENTRY glTexParameterIuiv(GLenum target, GLenum pname, const GLuint* params) {
+  if (!currentContext()) return;
+  std::array<GLint, 4> words{};
+  for (int i = 0; i < texParamCount(pname); ++i) words[size_t(i)] = GLint(params[i]);
+  glTexParameterIiv(target, pname, words.data());
+}
+GLINT_GL_ALIAS(glTexParameterIivEXT, glTexParameterIiv);
+GLINT_GL_ALIAS(glTexParameterIuivEXT, glTexParameterIuiv);
 GLINT_GL_API void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
-  if (pname == GL_TEXTURE_BORDER_COLOR) return immediate([](GlContext& c) { setError(c, GL_INVALID_ENUM); });
+  if (pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_SWIZZLE_RGBA)
+    return immediate([](GlContext& c) { setError(c, GL_INVALID_ENUM); });
   glTexParameterfv(target, pname, &param);
 }
 GLINT_GL_API void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param) {
@@ -817,6 +957,12 @@ int getTexParameter(GlContext& c, GLenum target, GLenum pname, double* out, bool
     case GL_TEXTURE_COMPARE_MODE: out[0] = t.compareMode; return 1;
     case GL_TEXTURE_COMPARE_FUNC: out[0] = t.compareFunc; return 1;
     case GL_TEXTURE_MAX_ANISOTROPY_EXT: out[0] = t.maxAnisotropy; return 1;
+    case GL_TEXTURE_SWIZZLE_R: case GL_TEXTURE_SWIZZLE_G: case GL_TEXTURE_SWIZZLE_B: case GL_TEXTURE_SWIZZLE_A:
+      out[0] = swizzleEnum(s.swizzle[pname - GL_TEXTURE_SWIZZLE_R]);
+      return 1;
+    case GL_TEXTURE_SWIZZLE_RGBA: for (int i = 0; i < 4; ++i) out[i] = swizzleEnum(s.swizzle[size_t(i)]); return 4;
+    case GL_TEXTURE_IMMUTABLE_FORMAT: out[0] = t.core.immutable; return 1;
+    case GL_TEXTURE_IMMUTABLE_LEVELS: out[0] = t.core.immutableLevels; return 1;
     default: return setError(c, GL_INVALID_ENUM), 0;
   }
 }
@@ -838,6 +984,59 @@ GLINT_GL_API void GLAPIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GL
     for (int i = 0; i < n; ++i) params[i] = color ? integerFromNormalized(float(v[i])) : GLint(std::lround(v[i]));
   });
 }
+// GL 3.0: the border colour as the integer words it holds (glTexParameterIiv's, or a float's bits).
+GLINT_GL_API void GLAPIENTRY glGetTexParameterIiv(GLenum target, GLenum pname, GLint* params) {
+  immediate([&](GlContext& c) {
+    double v[4];
+    bool color;
+    int n = getTexParameter(c, target, pname, v, &color);
+    if (n > 0 && pname == GL_TEXTURE_BORDER_COLOR) {
+      std::memcpy(params, &boundTexture(c, target)->sampler.borderColor, 16);
+      return;
+    }
+    for (int i = 0; i < n; ++i) params[i] = GLint(std::lround(v[i]));
+  });
+}
+GLINT_GL_API void GLAPIENTRY glGetTexParameterIuiv(GLenum target, GLenum pname, GLuint* params) {
+  glGetTexParameterIiv(target, pname, reinterpret_cast<GLint*>(params));
+}
+GLINT_GL_ALIAS(glGetTexParameterIivEXT, glGetTexParameterIiv);
+GLINT_GL_ALIAS(glGetTexParameterIuivEXT, glGetTexParameterIuiv);
+
+namespace {
+// glGetTexLevelParameter of a GL 3.x format's sizes and component types (GL 3.3 Table 6.17):
+// writes *params and returns 1 when pname is one of those and the level's format is in
+// texture_formats.h's table, else 0.
+int coreLevelParameter(const TextureLevelInfo& info, bool present, GLenum pname, GLint* params) {
+  const CoreTexFormat* f = coreTexFormat(info.internalFormat);
+  if (!f) return 0;
+  const GLenum colorType = f->kind == TexelKind::Float ? GL_FLOAT
+                           : f->kind == TexelKind::Int ? GL_INT
+                           : f->kind == TexelKind::Uint ? GL_UNSIGNED_INT
+                           : f->kind == TexelKind::Snorm ? GL_SIGNED_NORMALIZED
+                                                         : GL_UNSIGNED_NORMALIZED;
+  auto size = [&](int bits) { return present ? bits : 0; };
+  auto type = [&](int bits, GLenum t) { return present && bits > 0 ? GLint(t) : GLint(GL_NONE); };
+  const GLenum depthType = f->depth == 32 ? GL_FLOAT : GL_UNSIGNED_NORMALIZED;
+  switch (pname) {
+    case GL_TEXTURE_RED_SIZE: *params = size(f->red); return 1;
+    case GL_TEXTURE_GREEN_SIZE: *params = size(f->green); return 1;
+    case GL_TEXTURE_BLUE_SIZE: *params = size(f->blue); return 1;
+    case GL_TEXTURE_ALPHA_SIZE: *params = size(f->alpha); return 1;
+    case GL_TEXTURE_LUMINANCE_SIZE: case GL_TEXTURE_INTENSITY_SIZE: *params = 0; return 1;
+    case GL_TEXTURE_DEPTH_SIZE: *params = size(f->depth); return 1;
+    case GL_TEXTURE_STENCIL_SIZE: *params = size(f->stencil); return 1;
+    case GL_TEXTURE_SHARED_SIZE: *params = size(f->shared); return 1;
+    case GL_TEXTURE_RED_TYPE: *params = type(f->red, colorType); return 1;
+    case GL_TEXTURE_GREEN_TYPE: *params = type(f->green, colorType); return 1;
+    case GL_TEXTURE_BLUE_TYPE: *params = type(f->blue, colorType); return 1;
+    case GL_TEXTURE_ALPHA_TYPE: *params = type(f->alpha, colorType); return 1;
+    case GL_TEXTURE_LUMINANCE_TYPE: case GL_TEXTURE_INTENSITY_TYPE: *params = GL_NONE; return 1;
+    case GL_TEXTURE_DEPTH_TYPE: *params = type(f->depth, depthType); return 1;
+    default: return 0;
+  }
+}
+}  // namespace
 
 GLINT_GL_API void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
   immediate([&](GlContext& c) {
@@ -851,6 +1050,7 @@ GLINT_GL_API void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level
     bool present = info.width > 0;
     auto bits = [&](bool has, int n) { return present && has ? n : 0; };
     bool rgb = base == GL_RGB || base == GL_RGBA;
+    if (int n = coreLevelParameter(info, present, pname, params)) return void(n);
     switch (pname) {
       case GL_TEXTURE_WIDTH: *params = info.width; break;
       case GL_TEXTURE_HEIGHT: *params = info.height; break;
@@ -864,6 +1064,18 @@ GLINT_GL_API void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level
       case GL_TEXTURE_DEPTH_SIZE: *params = bits(base == GL_DEPTH_COMPONENT, info.internalFormat == GL_DEPTH_COMPONENT32 ? 32 : 24); break;
       case GL_TEXTURE_COMPRESSED: *params = GL_FALSE; break;
       case GL_TEXTURE_COMPRESSED_IMAGE_SIZE: setError(c, GL_INVALID_OPERATION); break;
+      case GL_TEXTURE_STENCIL_SIZE: case GL_TEXTURE_SHARED_SIZE: *params = 0; break;
+      case GL_TEXTURE_RED_TYPE: case GL_TEXTURE_GREEN_TYPE: case GL_TEXTURE_BLUE_TYPE:
+        *params = bits(rgb, 1) ? GL_UNSIGNED_NORMALIZED : GL_NONE;
+        break;
+      case GL_TEXTURE_ALPHA_TYPE:
+        *params = bits(base == GL_RGBA || base == GL_ALPHA || base == GL_LUMINANCE_ALPHA, 1) ? GL_UNSIGNED_NORMALIZED : GL_NONE;
+        break;
+      case GL_TEXTURE_LUMINANCE_TYPE:
+        *params = bits(base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA, 1) ? GL_UNSIGNED_NORMALIZED : GL_NONE;
+        break;
+      case GL_TEXTURE_INTENSITY_TYPE: *params = bits(base == GL_INTENSITY, 1) ? GL_UNSIGNED_NORMALIZED : GL_NONE; break;
+      case GL_TEXTURE_DEPTH_TYPE: *params = bits(base == GL_DEPTH_COMPONENT, 1) ? GL_UNSIGNED_NORMALIZED : GL_NONE; break;
       default: setError(c, GL_INVALID_ENUM);
     }
   });

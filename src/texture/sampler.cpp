@@ -44,11 +44,15 @@ template <> struct FormatInfo<Format::A8> { static constexpr int kChannels = 1, 
 template <> struct FormatInfo<Format::L8> { static constexpr int kChannels = 1, kBytes = 1; };
 template <> struct FormatInfo<Format::I8> { static constexpr int kChannels = 1, kBytes = 1; };
 template <> struct FormatInfo<Format::RGBA32F> { static constexpr int kChannels = 4, kBytes = 16; };
+template <> struct FormatInfo<Format::RGBA32I> { static constexpr int kChannels = 4, kBytes = 16; };
 template <> struct FormatInfo<Format::Depth24> { static constexpr int kChannels = 1, kBytes = 4; };
 template <> struct FormatInfo<Format::Depth32F> { static constexpr int kChannels = 1, kBytes = 4; };
 
 constexpr bool isDepth(Format f) { return f == Format::Depth24 || f == Format::Depth32F; }
-constexpr bool isFloat(Format f) { return f == Format::RGBA32F || f == Format::Depth32F; }
+// Formats whose texels are 32-bit words copied as they are (RGBA32I's integers ride in the float
+// lanes bit for bit: completeness keeps them NEAREST, so no arithmetic touches them).
+constexpr bool isFloat(Format f) { return f == Format::RGBA32F || f == Format::Depth32F || f == Format::RGBA32I; }
+constexpr bool isFourWords(Format f) { return f == Format::RGBA32F || f == Format::RGBA32I; }
 
 bool isMipmapFilter(Filter f) { return f != Filter::Nearest && f != Filter::Linear; }
 
@@ -107,7 +111,7 @@ template <Format F>
 Texels<FormatInfo<F>::kChannels> borderTexels(Vec4 color) {
   if constexpr (!isFloat(F)) color = clamp(color, 0.0f, 1.0f);
   Texels<FormatInfo<F>::kChannels> t;
-  if constexpr (F == Format::RGBA8 || F == Format::RGBA32F) {
+  if constexpr (F == Format::RGBA8 || isFourWords(F)) {
     for (int c = 0; c < 4; ++c) t.c[c] = color[c];
   } else if constexpr (F == Format::RGB8) {
     for (int c = 0; c < 3; ++c) t.c[c] = color[c];
@@ -127,7 +131,7 @@ Texels<FormatInfo<F>::kChannels> borderTexels(Vec4 color) {
 template <Format F>
 Vec4v expand(const Texels<FormatInfo<F>::kChannels>& t, DepthTextureMode depthMode) {
   const Float zero(0.0f), one(1.0f);
-  if constexpr (F == Format::RGBA8 || F == Format::RGBA32F) return {t.c[0], t.c[1], t.c[2], t.c[3]};
+  if constexpr (F == Format::RGBA8 || isFourWords(F)) return {t.c[0], t.c[1], t.c[2], t.c[3]};
   if constexpr (F == Format::RGB8) return {t.c[0], t.c[1], t.c[2], one};
   if constexpr (F == Format::LA8) return {t.c[0], t.c[0], t.c[0], t.c[1]};
   if constexpr (F == Format::A8) return {zero, zero, zero, t.c[0]};
@@ -313,6 +317,7 @@ Vec4v filterLevels(const Request& q, const LaneLevels& L, bool uniform, bool lin
     case Format::L8: return filterFormat<Format::L8>(q, L, uniform, linear);
     case Format::I8: return filterFormat<Format::I8>(q, L, uniform, linear);
     case Format::RGBA32F: return filterFormat<Format::RGBA32F>(q, L, uniform, linear);
+    case Format::RGBA32I: return filterFormat<Format::RGBA32I>(q, L, uniform, linear);
     case Format::Depth24: return filterFormat<Format::Depth24>(q, L, uniform, linear);
     case Format::Depth32F: return filterFormat<Format::Depth32F>(q, L, uniform, linear);
     case Format::Stencil8: break;
@@ -846,14 +851,14 @@ CubeFaceCoords selectCubeFace(const Vec3v& direction) {
   return r;
 }
 
-Vec4v sample(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lodBias) {
+namespace {
+
+Vec4v sampleBody(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lodBias) {
   if (!texture.isComplete(sampler)) return incompleteColor();
   if (takesRgba8Implicit(texture, sampler, lodBias)) return sampleRgba8Implicit(texture, sampler, coords, lodBias);
   Request q = makeRequest(texture, sampler, coords);
   return sampleImplicit(texture, q, coords, lodBias);
 }
-
-namespace {
 
 template <bool kUnorm8>
 void sampleRgba8Blocks(const Texture& texture, const SamplerState& sampler, const Vec3v* coords, Float lodBias, Vec4v* out,
@@ -886,10 +891,8 @@ void sampleRgba8Blocks(const Texture& texture, const SamplerState& sampler, cons
   }
 }
 
-}  // namespace
-
-void sampleBlocks(const Texture& texture, const SamplerState& sampler, const Vec3v* coords, simd::Float lodBias,
-                  Vec4v* out, int count, SamplePrecision precision) {
+void sampleBlocksBody(const Texture& texture, const SamplerState& sampler, const Vec3v* coords, simd::Float lodBias,
+                      Vec4v* out, int count, SamplePrecision precision) {
   if (!texture.isComplete(sampler)) {
     for (int i = 0; i < count; ++i) out[i] = incompleteColor();
     return;
@@ -907,14 +910,14 @@ void sampleBlocks(const Texture& texture, const SamplerState& sampler, const Vec
     sampleRgba8Blocks<false>(texture, sampler, coords, lodBias, out, count);
 }
 
-Vec4v sampleLod(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lod) {
+Vec4v sampleLodBody(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lod) {
   if (!texture.isComplete(sampler)) return incompleteColor();
   Request q = makeRequest(texture, sampler, coords);
   return sampleWithLambda(q, finishLambda(sampler, lod, Float(0.0f)));
 }
 
-Vec4v sampleGrad(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, const Vec3v& ddx,
-                 const Vec3v& ddy) {
+Vec4v sampleGradBody(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, const Vec3v& ddx,
+                     const Vec3v& ddy) {
   if (!texture.isComplete(sampler)) return incompleteColor();
   Request q = makeRequest(texture, sampler, coords);
   Vec3v dx = ddx, dy = ddy;
@@ -934,7 +937,7 @@ Vec4v sampleGrad(const Texture& texture, const SamplerState& sampler, const Vec3
   return sampleWithLambda(q, lambda);
 }
 
-Vec4v sampleShadow(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float reference) {
+Vec4v sampleShadowBody(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float reference) {
   if (!texture.isComplete(sampler)) return incompleteColor();
   Request q = makeRequest(texture, sampler, coords);
   if (isDepthFormat(texture.format()) && q.dims <= 2 && texture.type() != TextureType::kCube) {
@@ -942,6 +945,63 @@ Vec4v sampleShadow(const Texture& texture, const SamplerState& sampler, const Ve
     q.reference = simd::clamp(reference, Float(0.0f), Float(1.0f));
   }
   return sampleImplicit(texture, q, coords, Float(0.0f));
+}
+
+// The incomplete colour and the swizzle, applied to every public sampling result.
+Vec4v incompleteFor(const Texture& texture) {
+  Vec4v c = incompleteColor();
+  if (texture.format() == Format::RGBA32I) c.w = simd::bitcastToFloat(Int(1));
+  return c;
+}
+
+Vec4v applySwizzle(const Texture& texture, const SamplerState& sampler, const Vec4v& c) {
+  const Float one = texture.format() == Format::RGBA32I ? simd::bitcastToFloat(Int(1)) : Float(1.0f);
+  Vec4v r;
+  for (int i = 0; i < 4; ++i) {
+    const Swizzle w = sampler.swizzle[size_t(i)];
+    r[i] = w == Swizzle::Zero ? Float(0.0f) : w == Swizzle::One ? one : c[int(w)];
+  }
+  return r;
+}
+
+Vec4v finish(const Texture& texture, const SamplerState& sampler, const Vec4v& c) {
+  if (!sampler.swizzled()) return c;
+  return applySwizzle(texture, sampler, c);
+}
+
+}  // namespace
+
+Vec4v sample(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lodBias) {
+  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteFor(texture));
+  return finish(texture, sampler, sampleBody(texture, sampler, coords, lodBias));
+}
+
+void sampleBlocks(const Texture& texture, const SamplerState& sampler, const Vec3v* coords, simd::Float lodBias,
+                  Vec4v* out, int count, SamplePrecision precision) {
+  if (!texture.isComplete(sampler)) {
+    const Vec4v c = finish(texture, sampler, incompleteFor(texture));
+    for (int i = 0; i < count; ++i) out[i] = c;
+    return;
+  }
+  sampleBlocksBody(texture, sampler, coords, lodBias, out, count, precision);
+  if (sampler.swizzled())
+    for (int i = 0; i < count; ++i) out[i] = applySwizzle(texture, sampler, out[i]);
+}
+
+Vec4v sampleLod(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lod) {
+  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteFor(texture));
+  return finish(texture, sampler, sampleLodBody(texture, sampler, coords, lod));
+}
+
+Vec4v sampleGrad(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, const Vec3v& ddx,
+                 const Vec3v& ddy) {
+  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteFor(texture));
+  return finish(texture, sampler, sampleGradBody(texture, sampler, coords, ddx, ddy));
+}
+
+Vec4v sampleShadow(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float reference) {
+  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteFor(texture));
+  return finish(texture, sampler, sampleShadowBody(texture, sampler, coords, reference));
 }
 
 }  // namespace glint

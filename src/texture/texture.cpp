@@ -75,6 +75,20 @@ void boxFilter(const Image& src, Image& dst) {
             }
             break;
           }
+          case Format::RGBA32I:
+            // Integer textures average as signed integers, rounding toward zero (GL leaves
+            // mipmap generation of integer formats to the implementation).
+            for (int c = 0; c < 4; ++c) {
+              int64_t sum = 0;
+              for (int t = 0; t < taps; ++t) {
+                int32_t v;
+                std::memcpy(&v, in[t] + 4 * c, 4);
+                sum += v;
+              }
+              const int32_t avg = int32_t(sum / taps);
+              std::memcpy(out + 4 * c, &avg, 4);
+            }
+            break;
           case Format::Depth24: {
             uint64_t sum = 0;
             for (int t = 0; t < taps; ++t) {
@@ -212,6 +226,10 @@ bool Texture::isComplete(const SamplerState& sampler) const {
   if (base < 0 || base >= levelCount() || base > sampler.maxLevel) return false;
   if (size_t(base) >= chainEnd_.size() || chainEnd_[base] < 0) return false;
   const bool mipmapped = sampler.minFilter != Filter::Nearest && sampler.minFilter != Filter::Linear;
+  if (format_ == Format::RGBA32I &&
+      (sampler.magFilter != Filter::Nearest ||
+       (sampler.minFilter != Filter::Nearest && sampler.minFilter != Filter::NearestMipmapNearest)))
+    return false;
   // Without mipmapping only level_base is read; with it, every level base..q must be there.
   if (!mipmapped) return true;
   return chainEnd_[base] >= topLevel(sampler);
