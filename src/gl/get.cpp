@@ -80,6 +80,10 @@ bool queryState(GlContext& c, GLenum pname, Values& r) {
     for (int i = 0; i < n; ++i) r.put(tmp[i]);
     return true;
   }
+  if (int n = getTextureCoreValues(c, pname, tmp)) {  // GL 3.x texture state (texture_core.cpp)
+    for (int i = 0; i < n; ++i) r.put(tmp[i]);
+    return true;
+  }
   switch (pname) {
     // Current values
     case GL_CURRENT_COLOR: r.kind = Kind::Normalized; r.put4(s.current.color); return true;

@@ -353,8 +353,9 @@ GLenum validateFormatType(GLenum format, GLenum type) {
   if (format == GL_DEPTH_STENCIL && !depthStencilType) return GL_INVALID_ENUM;
   if (t.bitmap && format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX) return GL_INVALID_ENUM;
   if (depthStencilType) return format == GL_DEPTH_STENCIL ? GL_NO_ERROR : GL_INVALID_OPERATION;
-  if (t.special == TypeInfo::Special::R11G11B10F || t.special == TypeInfo::Special::Rgb9E5)
-    return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
+  // Mesa checks 10F_11F_11F_REV's format with the packed types, 5_9_9_9_REV's with the formats.
+  if (t.special == TypeInfo::Special::R11G11B10F) return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
+  if (t.special == TypeInfo::Special::Rgb9E5) return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_ENUM;
   if (t.packed) {
     // Table 3.8: three-component packed types pair with RGB, four-component ones with RGBA/BGRA.
     if (t.packedCount == 3 && format != GL_RGB && format != GL_RGB_INTEGER) return GL_INVALID_OPERATION;

@@ -58,6 +58,7 @@ bool* capabilityFlag(GlContext& c, GLenum cap) {
   }
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) return &s.transform.clipPlaneEnabled[cap - GL_CLIP_PLANE0];
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &s.lighting.lights[cap - GL_LIGHT0].enabled;
+  if (cap == GL_TEXTURE_CUBE_MAP_SEAMLESS) return &c.textureCore.cubeMapSeamless;  // GL 3.2 (texture_core.h)
   return shaderCapabilityFlag(c, cap);  // GL 2.0 program enables (shader_draw.cpp)
 }
 

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "gl/draw.h"
+#include "gl/shader_state.h"
 #include "gl/state.h"
 #include "gl/texture_formats.h"
 
@@ -144,6 +145,8 @@ bool validSize(int size, int border, int maxSize) {
 }
 }  // namespace
 
+glint::Format textureImageFormat(GLenum internalFormat) { return imageFormat(internalFormat); }
+
 // Mipmap generation averages in the storage's precision; GL 3.x formats stored wider (half floats,
 // 16-bit, packed floats, sRGB) are rounded back to their own precision, level by level.
 void roundGeneratedLevels(TextureObject& t, int base) {
@@ -219,6 +222,8 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
 
   TextureObject* t = boundTexture(c, target);
   if (!t) return setError(c, GL_INVALID_ENUM);
+  // GL 4.2 section 8.19: an immutable texture's levels are never respecified.
+  if (t->core.immutable && !isProxy(target)) return setError(c, GL_INVALID_OPERATION);
   int face = faceOf(target);
   TextureLevelInfo info{GLenum(internalFormat), w, h, d, border, false};
   if (isProxy(target)) {
@@ -828,9 +833,12 @@ void texParameter(GlContext& c, GLenum target, GLenum pname, const float* v, con
   glint::SamplerState s = t.sampler;
   GLenum e = enumFromFloat(v[0]);
   switch (pname) {
-    case GL_TEXTURE_WRAP_S: if (!wrapOf(e, &s.wrapS)) return setError(c, GL_INVALID_ENUM); break;
-    case GL_TEXTURE_WRAP_T: if (!wrapOf(e, &s.wrapT)) return setError(c, GL_INVALID_ENUM); break;
-    case GL_TEXTURE_WRAP_R: if (!wrapOf(e, &s.wrapR)) return setError(c, GL_INVALID_ENUM); break;
+    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R: {
+      // GL 3.2 core removed GL_CLAMP.
+      glint::Wrap* w = pname == GL_TEXTURE_WRAP_S ? &s.wrapS : pname == GL_TEXTURE_WRAP_T ? &s.wrapT : &s.wrapR;
+      if ((e == GL_CLAMP && shaderState(c).coreMajor != 0) || !wrapOf(e, w)) return setError(c, GL_INVALID_ENUM);
+      break;
+    }
     case GL_TEXTURE_MIN_FILTER: if (!filterOf(e, true, &s.minFilter)) return setError(c, GL_INVALID_ENUM); break;
     case GL_TEXTURE_MAG_FILTER: if (!filterOf(e, false, &s.magFilter)) return setError(c, GL_INVALID_ENUM); break;
     case GL_TEXTURE_BORDER_COLOR:

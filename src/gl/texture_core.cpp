@@ -34,6 +34,17 @@ glint::SamplerState effectiveSampler(const GlContext& c, int unit, const Texture
 }
 
 
+int getTextureCoreValues(const GlContext& c, GLenum pname, double* out) {
+  switch (pname) {
+    case GL_SAMPLER_BINDING: {
+      const SamplerObject* so = c.textureCore.bound[size_t(c.s.texture.activeUnit)].get();
+      out[0] = so ? so->name : 0;
+      return 1;
+    }
+    default: return 0;
+  }
+}
+
 namespace {
 
 SamplerObject* samplerObject(GlContext& c, GLuint name) {
@@ -53,9 +64,11 @@ void samplerParameter(GlContext& c, GLuint sampler, GLenum pname, const float* v
   glint::SamplerState s = so->state;
   const GLenum e = enumFromFloat(v[0]);
   switch (pname) {
-    case GL_TEXTURE_WRAP_S: if (!wrapOf(e, &s.wrapS)) return setError(c, GL_INVALID_ENUM); break;
-    case GL_TEXTURE_WRAP_T: if (!wrapOf(e, &s.wrapT)) return setError(c, GL_INVALID_ENUM); break;
-    case GL_TEXTURE_WRAP_R: if (!wrapOf(e, &s.wrapR)) return setError(c, GL_INVALID_ENUM); break;
+    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R: {
+      glint::Wrap* w = pname == GL_TEXTURE_WRAP_S ? &s.wrapS : pname == GL_TEXTURE_WRAP_T ? &s.wrapT : &s.wrapR;
+      if ((e == GL_CLAMP && shaderState(c).coreMajor != 0) || !wrapOf(e, w)) return setError(c, GL_INVALID_ENUM);
+      break;
+    }
     case GL_TEXTURE_MIN_FILTER: if (!filterOf(e, true, &s.minFilter)) return setError(c, GL_INVALID_ENUM); break;
     case GL_TEXTURE_MAG_FILTER: if (!filterOf(e, false, &s.magFilter)) return setError(c, GL_INVALID_ENUM); break;
     case GL_TEXTURE_MIN_LOD: s.minLod = v[0]; break;
@@ -263,4 +276,75 @@ GLINT_GL_API void GLAPIENTRY glGenerateMipmap(GLenum target) {
       }
     t->texture.touch();
   });
+}
+
+// GL 4.2 immutable storage (ARB_texture_storage): every level of a sized internal format at once,
+// zero-filled, after which glTexImage* of the texture is INVALID_OPERATION.
+namespace {
+
+// Sized internal formats only (ARB_texture_storage: unsized ones are INVALID_ENUM).
+bool isSizedInternalFormat(GLenum f) {
+  switch (f) {
+    case 1: case 2: case 3: case 4: case GL_RED: case GL_RG: case GL_RGB: case GL_RGBA: case GL_ALPHA: case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA: case GL_INTENSITY: case GL_DEPTH_COMPONENT: case GL_DEPTH_STENCIL: case GL_SRGB:
+    case GL_SRGB_ALPHA: case GL_COMPRESSED_RGB: case GL_COMPRESSED_RGBA: case GL_COMPRESSED_ALPHA:
+    case GL_COMPRESSED_LUMINANCE: case GL_COMPRESSED_LUMINANCE_ALPHA: case GL_COMPRESSED_INTENSITY:
+      return false;
+    default: return baseInternalFormat(f) != 0;
+  }
+}
+
+void texStorage(GlContext& c, int dims, GLenum target, GLsizei levels, GLenum internalFormat, GLsizei w, GLsizei h,
+                GLsizei d) {
+  if (!beginStateChange(c)) return;
+  const bool targetOk = (dims == 1 && target == GL_TEXTURE_1D) ||
+                        (dims == 2 && (target == GL_TEXTURE_2D || target == GL_TEXTURE_CUBE_MAP)) ||
+                        (dims == 3 && target == GL_TEXTURE_3D);
+  if (!targetOk) return setError(c, GL_INVALID_ENUM);
+  if (!isSizedInternalFormat(internalFormat)) return setError(c, GL_INVALID_ENUM);
+  if (levels < 1 || w < 1 || h < 1 || d < 1) return setError(c, GL_INVALID_VALUE);
+  if (target == GL_TEXTURE_CUBE_MAP && w != h) return setError(c, GL_INVALID_VALUE);
+  const GLenum base = baseInternalFormat(internalFormat);
+  if ((base == GL_DEPTH_COMPONENT || base == GL_DEPTH_STENCIL) && dims == 3) return setError(c, GL_INVALID_OPERATION);
+  int largest = std::max(w, dims >= 2 ? h : 1);
+  if (dims == 3) largest = std::max(largest, d);
+  const int maxSize = dims == 3 ? 1 << (kMax3DTextureLevels - 1) : kMaxTextureSize;
+  if (largest > maxSize) return setError(c, GL_INVALID_VALUE);
+  int fullChain = 1;
+  while ((largest >> fullChain) > 0) ++fullChain;
+  if (levels > fullChain) return setError(c, GL_INVALID_OPERATION);
+  TextureObject* t = boundTexture(c, target);
+  if (t->name == 0 || t->core.immutable) return setError(c, GL_INVALID_OPERATION);
+  flushRendering(c);
+  const CoreTexFormat* core = coreTexFormat(internalFormat);
+  const glint::Format format = core ? core->storage : textureImageFormat(internalFormat);
+  for (int f = 0; f < t->texture.faceCount(); ++f)
+    for (int l = 0; l < levels; ++l) {
+      const int lw = std::max(1, w >> l), lh = dims >= 2 ? std::max(1, h >> l) : 1, ld = dims == 3 ? std::max(1, d >> l) : 1;
+      glint::Image img(format, lw, lh, ld);
+      std::memset(img.data(), 0, img.sizeBytes());
+      if (core && core->storage == glint::Format::RGBA8) {
+        // Zero in the missing channels' places: (0, 0, 0, 1) as R8 / RG8 texels read.
+        for (size_t i = 3; i < img.sizeBytes(); i += 4) img.data()[i] = 255;
+      }
+      t->texture.setLevel(l, f, std::move(img));
+      t->levels[size_t(f)][size_t(l)] = {internalFormat, lw, lh, ld, 0, false};
+    }
+  t->core.immutable = true;
+  t->core.immutableLevels = levels;
+  t->texture.touch();
+}
+
+}  // namespace
+
+GLINT_GL_API void GLAPIENTRY glTexStorage1D(GLenum target, GLsizei levels, GLenum internalformat, GLsizei width) {
+  immediate([&](GlContext& c) { texStorage(c, 1, target, levels, internalformat, width, 1, 1); });
+}
+GLINT_GL_API void GLAPIENTRY glTexStorage2D(GLenum target, GLsizei levels, GLenum internalformat, GLsizei width,
+                                            GLsizei height) {
+  immediate([&](GlContext& c) { texStorage(c, 2, target, levels, internalformat, width, height, 1); });
+}
+GLINT_GL_API void GLAPIENTRY glTexStorage3D(GLenum target, GLsizei levels, GLenum internalformat, GLsizei width,
+                                            GLsizei height, GLsizei depth) {
+  immediate([&](GlContext& c) { texStorage(c, 3, target, levels, internalformat, width, height, depth); });
 }

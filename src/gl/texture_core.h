@@ -57,6 +57,11 @@ GLenum filterEnum(glint::Filter f);
 bool swizzleOf(GLenum v, glint::Swizzle* out);
 GLenum swizzleEnum(glint::Swizzle w);
 
+// glGet of the GL 3.x texture state (GL_SAMPLER_BINDING of the active unit):
+// the count written, 0 when pname is not one of these.
+int getTextureCoreValues(const GlContext& c, GLenum pname, double* out);
+// The glint::Format a GL internal format is stored in (texture.cpp).
+glint::Format textureImageFormat(GLenum internalFormat);
 // After mipmap generation: rounds the generated levels above `base` to the internal format's
 // precision (texture.cpp).
 void roundGeneratedLevels(TextureObject& t, int base);
