@@ -462,9 +462,15 @@ bool unpackImage(const PixelStoreModes& store, const PixelTransferState& transfe
           } else {
             for (int i = 0; i < f.count; ++i) {
               const uint32_t raw = loadElement(p + i * t.size, t.size, store.swapBytes);
-              elements[i] = integer ? floatFromPattern(integerElement(t, raw))
-                            : kind == PixelKind::Color || kind == PixelKind::Depth ? normalizedFromElement(t, raw)
+              if (integer) {
+                elements[i] = floatFromPattern(integerElement(t, raw));
+              } else if (options.signedMaxConversion && t.isSigned && !t.isFloat && kind == PixelKind::Color) {
+                const double maxValue = double((int64_t(1) << (t.size * 8 - 1)) - 1);
+                elements[i] = float(std::max(double(int32_t(integerElement(t, raw))) / maxValue, -1.0));
+              } else {
+                elements[i] = kind == PixelKind::Color || kind == PixelKind::Depth ? normalizedFromElement(t, raw)
                                                                                    : indexFromElement(t, raw);
+              }
             }
           }
         }

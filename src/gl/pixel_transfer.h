@@ -123,6 +123,9 @@ struct UnpackOptions {
   bool clampColor = true;     // final conversion clamps colour to [0,1] (textures clamp too)
   bool indexToRgba = true;    // COLOR_INDEX: look up through I_TO_R/G/B/A (RGBA mode)
   bool image3D = false;       // SKIP_IMAGES / IMAGE_HEIGHT apply only to 3D images
+  // Signed integer types convert as max(c / (2^(b-1) - 1), -1) (GL 4.2 equation 2.2, what Mesa
+  // uses for signed normalized textures) instead of GL 1.5's (2c + 1) / (2^b - 1).
+  bool signedMaxConversion = false;
 };
 
 // Reads w x h x d groups of `format`/`type` from `data` per `store` and converts them to floats

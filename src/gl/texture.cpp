@@ -121,6 +121,7 @@ UnpackOptions unpackOptionsFor(const CoreTexFormat* core, int dims) {
   if (core && core->kind != TexelKind::Unorm && core->kind != TexelKind::Depth && core->kind != TexelKind::DepthStencil)
     o.clampColor = false;
   if (core && isIntegerKind(core->kind)) o.applyTransfer = false;
+  o.signedMaxConversion = core && core->kind == TexelKind::Snorm;
   return o;
 }
 

@@ -67,8 +67,9 @@ float roundSnorm(float v, float maxValue) {
   return float(std::nearbyint(double(std::clamp(v, -1.0f, 1.0f)) * maxValue) / maxValue);
 }
 
-// An unsigned float with a 5-bit exponent (bias 15) and `mantissaBits` mantissa bits, rounded to
-// nearest (negative values and -0 become 0, NaN stays NaN, overflow clamps to the largest value).
+// An unsigned float with a 5-bit exponent (bias 15) and `mantissaBits` mantissa bits. The
+// mantissa is truncated, as Mesa's packing does (EXT_packed_float leaves the rounding open);
+// negative values and -0 become 0, NaN stays NaN, overflow clamps to the largest value.
 float roundUnsignedFloat(float v, int mantissaBits) {
   if (std::isnan(v)) return v;
   if (!(v > 0.0f)) return 0.0f;
@@ -76,9 +77,9 @@ float roundUnsignedFloat(float v, int mantissaBits) {
   const double maxValue = std::ldexp(1.0 + (scale - 1.0) / scale, 15);
   if (double(v) >= maxValue) return float(maxValue);
   int e = std::ilogb(v);
-  if (e < -14) return float(std::ldexp(std::nearbyint(std::ldexp(double(v), 14 + mantissaBits)), -14 - mantissaBits));
-  double m = std::nearbyint((std::ldexp(double(v), -e) - 1.0) * scale);
-  return float(std::min(std::ldexp(1.0 + m / scale, e), maxValue));
+  if (e < -14) return float(std::ldexp(std::floor(std::ldexp(double(v), 14 + mantissaBits)), -14 - mantissaBits));
+  double m = std::floor((std::ldexp(double(v), -e) - 1.0) * scale);
+  return float(std::ldexp(1.0 + m / scale, e));
 }
 
 uint32_t unsignedFloatBits(float v, int mantissaBits) {

@@ -3,7 +3,7 @@
  * red-green, integer, float, packed float, depth-stencil), texture swizzle values, sampler
  * objects (names, units, pnames, values), glGenerateMipmap, glTexParameterIiv and immutable
  * storage (glTexStorage2D). Each line prints the call's glGetError; parameters read back after a
- * failing call show that it changed nothing. Draws nothing. */
+ * failing call show that it changed nothing. Draws only two cleared rectangles. */
 #include "core_oracle.h"
 
 #define ERR(label, call) \
@@ -174,5 +174,15 @@ void draw(void)
     ERR("storage-default-texture", glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 4, 4));
 
     glDeleteTextures(4, tex);
+    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(20, 20, 120, 30);
+    glClearColor(0.9f, 0.6f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glScissor(20, 70, 60, 30);
+    glClearColor(0.2f, 0.8f, 0.4f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
     coreOracleEnd(&core);
 }
