@@ -125,7 +125,7 @@ class Texture {
 // direction vector. The implicit variants compute the LOD from the derivatives of the coordinates
 // within each 2x2 quad (section 3.8.8, scale factor rho). Results are RGBA in [0,1] for unorm
 // formats, with the GL 1.5 rules for missing channels (L -> (L,L,L,1), A -> (0,0,0,A), ...).
-// An incomplete texture samples as (0, 0, 0, 1) (an integer 1 in alpha for RGBA32I). RGBA32I
+// An incomplete texture samples as (0, 0, 0, 1) (float bits, for RGBA32I too). RGBA32I
 // texels land bit for bit in the float lanes (the caller reinterprets them as integers), and the
 // sampler's swizzle applies to every result.
 Vec4v sample(const Texture& texture, const SamplerState& sampler, const Vec3v& coords,

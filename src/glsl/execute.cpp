@@ -146,22 +146,42 @@ void runTexture(const TextureOp& t, const BlockRegs& r, const SlotBinding& b, Fl
     Vec3v c(Float(0.0f), Float(0.0f), Float(0.0f));
     for (int i = 0; i < n && i < t.coordCount; ++i) c[i] = r[t.coords[i]];
     if (t.kind == TextureKind::Fetch) {
-      // texelFetch: the nearest texel at integer coordinates of level base + lod, through the
-      // sampler with nearest filtering at the texel's centre.
-      SamplerState s = b.sampler;
-      s.minFilter = Filter::NearestMipmapNearest;
-      s.magFilter = Filter::Nearest;
-      s.wrapS = s.wrapT = s.wrapR = Wrap::ClampToEdge;
-      s.lodBias = 0.0f;
-      s.minLod = -1000.0f;
-      s.maxLod = 1000.0f;
+      // texelFetch: the texel at integer coordinates of level base + lod, read NEAREST at the
+      // texel's centre from that level alone (one sampling per distinct level in the block).
+      // Completeness is the texture's with its own sampler state (an incomplete texture, e.g. an
+      // integer one with LINEAR filtering, reads (0, 0, 0, 1)).
       const Int lod = asInt(r[t.lod]);
+      int level[simd::kLanes];
       for (int i = 0; i < simd::kLanes; ++i) {
-        const int level = std::clamp(b.sampler.baseLevel + lod[i], 0, tex->levelCount() - 1);
-        const int size[3] = {tex->width(level), tex->height(level), tex->depth(level)};
+        level[i] = std::clamp(b.sampler.baseLevel + lod[i], 0, tex->levelCount() - 1);
+        const int size[3] = {tex->width(level[i]), tex->height(level[i]), tex->depth(level[i])};
         for (int k = 0; k < n; ++k) c[k].set(i, (float(asInt(c[k])[i]) + 0.5f) / float(size[k]));
       }
-      out = sampleLod(*tex, s, c, simd::toFloat(lod));
+      if (!tex->isComplete(b.sampler)) {
+        out = sample(*tex, b.sampler, c);
+      } else {
+        SamplerState s = b.sampler;
+        s.minFilter = s.magFilter = Filter::Nearest;
+        s.wrapS = s.wrapT = s.wrapR = Wrap::ClampToEdge;
+        const uint32_t all = (1u << simd::kLanes) - 1u;
+        uint32_t pending = all;
+        while (pending) {
+          const int first = std::countr_zero(pending);
+          s.baseLevel = level[first];
+          uint32_t lanes = 0;
+          for (int i = first; i < simd::kLanes; ++i)
+            if ((pending >> i & 1u) && level[i] == level[first]) lanes |= 1u << i;
+          const Vec4v v = sample(*tex, s, c);
+          if (lanes == all) {
+            out = v;
+          } else {
+            for (int i = 0; i < simd::kLanes; ++i)
+              if (lanes >> i & 1u)
+                for (int k = 0; k < 4; ++k) out[k].set(i, v[k][i]);
+          }
+          pending &= ~lanes;
+        }
+      }
     } else {
       Float dref = t.dref != kNoReg ? r[t.dref] : Float(0.0f);
       if (t.projective) {

@@ -947,12 +947,8 @@ Vec4v sampleShadowBody(const Texture& texture, const SamplerState& sampler, cons
   return sampleImplicit(texture, q, coords, Float(0.0f));
 }
 
-// The incomplete colour and the swizzle, applied to every public sampling result.
-Vec4v incompleteFor(const Texture& texture) {
-  Vec4v c = incompleteColor();
-  if (texture.format() == Format::RGBA32I) c.w = simd::bitcastToFloat(Int(1));
-  return c;
-}
+// The swizzle, applied to every public sampling result (the incomplete colour too). An
+// incomplete integer texture reads the float (0, 0, 0, 1), as in Mesa.
 
 Vec4v applySwizzle(const Texture& texture, const SamplerState& sampler, const Vec4v& c) {
   const Float one = texture.format() == Format::RGBA32I ? simd::bitcastToFloat(Int(1)) : Float(1.0f);
@@ -972,14 +968,14 @@ Vec4v finish(const Texture& texture, const SamplerState& sampler, const Vec4v& c
 }  // namespace
 
 Vec4v sample(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lodBias) {
-  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteFor(texture));
+  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteColor());
   return finish(texture, sampler, sampleBody(texture, sampler, coords, lodBias));
 }
 
 void sampleBlocks(const Texture& texture, const SamplerState& sampler, const Vec3v* coords, simd::Float lodBias,
                   Vec4v* out, int count, SamplePrecision precision) {
   if (!texture.isComplete(sampler)) {
-    const Vec4v c = finish(texture, sampler, incompleteFor(texture));
+    const Vec4v c = finish(texture, sampler, incompleteColor());
     for (int i = 0; i < count; ++i) out[i] = c;
     return;
   }
@@ -989,18 +985,18 @@ void sampleBlocks(const Texture& texture, const SamplerState& sampler, const Vec
 }
 
 Vec4v sampleLod(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lod) {
-  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteFor(texture));
+  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteColor());
   return finish(texture, sampler, sampleLodBody(texture, sampler, coords, lod));
 }
 
 Vec4v sampleGrad(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, const Vec3v& ddx,
                  const Vec3v& ddy) {
-  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteFor(texture));
+  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteColor());
   return finish(texture, sampler, sampleGradBody(texture, sampler, coords, ddx, ddy));
 }
 
 Vec4v sampleShadow(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float reference) {
-  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteFor(texture));
+  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteColor());
   return finish(texture, sampler, sampleShadowBody(texture, sampler, coords, reference));
 }
 
