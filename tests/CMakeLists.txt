@@ -26,9 +26,11 @@ endif()
 # The fixed-function shaders are compiled in directly: libOSMesa exports only the GL ABI.
 file(GLOB GLINT_GL_FF_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/gl/ff_*.cpp)
 target_sources(glint_unit_tests PRIVATE ${GLINT_GL_FF_SOURCES})
-# Likewise the context-free pixel transfer, evaluator and feedback code.
+# Likewise the context-free pixel transfer (with the texture format codecs it uses), evaluator
+# and feedback code.
 target_sources(glint_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/gl/pixel_transfer.cpp
-  ${PROJECT_SOURCE_DIR}/src/gl/eval.cpp ${PROJECT_SOURCE_DIR}/src/gl/feedback.cpp)
+  ${PROJECT_SOURCE_DIR}/src/gl/texture_formats.cpp ${PROJECT_SOURCE_DIR}/src/gl/eval.cpp
+  ${PROJECT_SOURCE_DIR}/src/gl/feedback.cpp)
 gtest_discover_tests(glint_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The scalar SIMD fallback (GLINT_SIMD_SCALAR), tested in every build: the core library compiled
