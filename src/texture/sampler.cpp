@@ -967,36 +967,28 @@ Vec4v finish(const Texture& texture, const SamplerState& sampler, const Vec4v& c
 
 }  // namespace
 
+// Each body returns the incomplete colour itself, so the wrappers only add the swizzle.
 Vec4v sample(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lodBias) {
-  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteColor());
   return finish(texture, sampler, sampleBody(texture, sampler, coords, lodBias));
 }
 
 void sampleBlocks(const Texture& texture, const SamplerState& sampler, const Vec3v* coords, simd::Float lodBias,
                   Vec4v* out, int count, SamplePrecision precision) {
-  if (!texture.isComplete(sampler)) {
-    const Vec4v c = finish(texture, sampler, incompleteColor());
-    for (int i = 0; i < count; ++i) out[i] = c;
-    return;
-  }
   sampleBlocksBody(texture, sampler, coords, lodBias, out, count, precision);
   if (sampler.swizzled())
     for (int i = 0; i < count; ++i) out[i] = applySwizzle(texture, sampler, out[i]);
 }
 
 Vec4v sampleLod(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float lod) {
-  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteColor());
   return finish(texture, sampler, sampleLodBody(texture, sampler, coords, lod));
 }
 
 Vec4v sampleGrad(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, const Vec3v& ddx,
                  const Vec3v& ddy) {
-  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteColor());
   return finish(texture, sampler, sampleGradBody(texture, sampler, coords, ddx, ddy));
 }
 
 Vec4v sampleShadow(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float reference) {
-  if (!texture.isComplete(sampler)) return finish(texture, sampler, incompleteColor());
   return finish(texture, sampler, sampleShadowBody(texture, sampler, coords, reference));
 }
 

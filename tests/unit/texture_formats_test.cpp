@@ -237,7 +237,7 @@ TEST(TextureFormatCodecs, SrgbRoundTripsEveryByte) {
 TEST(TextureFormatStore, RoundsToTheFormatsPrecision) {
   // R16: 16-bit unorm, missing channels (0, 0, 1).
   glint::Vec4 r16 = storedTexel(*coreTexFormat(GL_R16), {0.3f, 0.7f, 0.9f, 0.1f}, false);
-  EXPECT_FLOAT_EQ(r16.x, float(std::nearbyint(0.3 * 65535.0) / 65535.0));
+  EXPECT_FLOAT_EQ(r16.x, float(std::nearbyint(double(0.3f) * 65535.0) / 65535.0));  // 19661 / 65535
   EXPECT_EQ(r16.y, 0.0f);
   EXPECT_EQ(r16.w, 1.0f);
   // RG16F: halves, unclamped.
