@@ -5,6 +5,8 @@
 #pragma once
 
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <vector>
 
 #include "glint/image.h"
@@ -58,9 +60,10 @@ struct SamplerState {
   DepthTextureMode depthMode = DepthTextureMode::Luminance;
   std::array<Swizzle, 4> swizzle{Swizzle::Red, Swizzle::Green, Swizzle::Blue, Swizzle::Alpha};
 
+  // One 32-bit compare: sampling checks it once per call, on the RGBA8 fast path too.
   bool swizzled() const {
-    return swizzle[0] != Swizzle::Red || swizzle[1] != Swizzle::Green || swizzle[2] != Swizzle::Blue ||
-           swizzle[3] != Swizzle::Alpha;
+    constexpr std::array<Swizzle, 4> kIdentity{Swizzle::Red, Swizzle::Green, Swizzle::Blue, Swizzle::Alpha};
+    return std::bit_cast<uint32_t>(swizzle) != std::bit_cast<uint32_t>(kIdentity);
   }
 };
 

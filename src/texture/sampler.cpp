@@ -618,7 +618,9 @@ int dimensionsOf(TextureType type) {
   }
 }
 
-Request makeRequest(const Texture& tex, const SamplerState& S, const Vec3v& coords) {
+// Forced inline: sampleBlocks builds one per block, and a call there costs about as much as the
+// request itself.
+GLINT_TEXEL_INLINE Request makeRequest(const Texture& tex, const SamplerState& S, const Vec3v& coords) {
   Request q;
   q.texture = &tex;
   q.sampler = &S;
