@@ -396,7 +396,12 @@ struct RenderState {
   ScissorState scissor;
   AlphaTestState alphaTest;
   DepthStencilState depthStencil;
-  BlendState blend;
+  BlendState blend;  // colour target 0, and every target unless blendPerTarget
+  // Targets 1.. with their own blend equation, factors, enable and write mask (GL 3.0
+  // glColorMaski / glEnablei, GL 4.0 glBlendFunci). The logic op and constant colour are
+  // `blend`'s for all targets.
+  bool blendPerTarget = false;
+  std::array<BlendState, kMaxColorAttachments - 1> targetBlend{};
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -31,6 +31,7 @@
 #include "glint/pipeline.h"
 #include "glint/texture.h"
 #include "gl/eval.h"
+#include "gl/fbo_core.h"
 #include "gl/feedback.h"
 #include "gl/fixed_function.h"
 #include "gl/pixel_transfer.h"
@@ -130,6 +131,9 @@ struct RenderbufferObject {
   GLenum internalFormat = GL_RGBA;
   int width = 0, height = 0;
   std::unique_ptr<glint::Image> image;  // colour, depth or stencil storage
+  std::unique_ptr<glint::Image> stencilImage;  // the stencil half of a packed depth-stencil format
+  int samples = 0;         // glRenderbufferStorageMultisample's count (the storage has one sample)
+  bool renderable = true;  // false: a valid format glint cannot render to (GL_FRAMEBUFFER_UNSUPPORTED)
 };
 
 struct FramebufferAttachment {
@@ -137,7 +141,8 @@ struct FramebufferAttachment {
   GLuint name = 0;
   GLenum textureTarget = 0;  // GL_TEXTURE_2D, a cube face, GL_TEXTURE_1D / 3D
   int level = 0;
-  int zoffset = 0;
+  int zoffset = 0;       // the 3D slice or array layer
+  bool layered = false;  // glFramebufferTexture of a 3D, cube or array texture (GL 3.2)
 };
 
 struct FramebufferObject {
@@ -545,8 +550,9 @@ struct GlContext {
   // -- framebuffer objects (EXT_framebuffer_object)
   std::unordered_map<GLuint, std::unique_ptr<FramebufferObject>> framebuffers;
   GLuint nextFramebuffer = 1;
-  GLuint boundFramebuffer = 0;  // 0 = the OSMesa window buffer
+  GLuint boundFramebuffer = 0;  // 0 = the OSMesa window buffer; GL 3.0's DRAW_FRAMEBUFFER binding
   GLuint boundRenderbuffer = 0;
+  CoreFramebufferState core30;  // the READ_FRAMEBUFFER binding and other GL 3.x state (fbo_core.h)
 
   // -- pixel-path, evaluator and feedback state (types from pixel_transfer.h, eval.h, feedback.h)
   PixelState pixels;
@@ -561,11 +567,12 @@ struct GlContext {
   // -- occlusion queries (GL 1.5 section 4.1.6A, queries.cpp); query objects are per context.
   struct QueryObject {
     bool begun = false;  // a query object once glBeginQuery used the name (glIsQuery)
-    uint64_t samples = 0;
+    uint64_t samples = 0;  // the result: samples, 0/1 (ANY_SAMPLES_PASSED) or nanoseconds
+    GLenum target = 0;     // the target it was first begun with (or GL_TIMESTAMP)
   };
   std::unordered_map<GLuint, QueryObject> queries;  // names reserved by glGenQueries or begun
   GLuint nextQuery = 1;                              // where glGenQueries looks for a free name
-  GLuint activeQuery = 0;                            // the SAMPLES_PASSED query in progress
+  GLuint activeQuery = 0;  // the SAMPLES_PASSED / ANY_SAMPLES_PASSED query in progress (one slot, as Mesa)
   uint64_t activeQueryStart = 0;                     // samplesPassedSoFar at its glBeginQuery
   // Device::statistics().pixelsWritten (fragments that passed every test) already reset away
   // by the per-frame statistics of GLINT_STATS (debug_output.cpp).

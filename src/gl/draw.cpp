@@ -401,11 +401,15 @@ glint::Framebuffer* drawFramebuffer(GlContext& c) {
   if (c.boundFramebuffer != 0) return framebufferObjectTarget(c, c.boundFramebuffer);
   return c.defaultFramebuffer.get();
 }
-glint::Framebuffer* readFramebuffer(GlContext& c) { return drawFramebuffer(c); }
+// GL 3.0 section 4.4.1: reads use the READ_FRAMEBUFFER binding.
+glint::Framebuffer* readFramebuffer(GlContext& c) {
+  if (c.core30.readFramebuffer != 0) return framebufferObjectTarget(c, c.core30.readFramebuffer);
+  return c.defaultFramebuffer.get();
+}
 glint::Image* readColorImage(GlContext& c) {
   glint::Framebuffer* fb = readFramebuffer(c);
   if (!fb) return nullptr;
-  if (c.boundFramebuffer != 0) return framebufferObjectReadImage(c, c.boundFramebuffer);
+  if (c.core30.readFramebuffer != 0) return framebufferObjectReadImage(c, c.core30.readFramebuffer);
   if (c.s.readBuffer == GL_NONE) return nullptr;
   return fb->color(0);
 }
@@ -475,6 +479,22 @@ glint::RenderState buildRenderState(const GlContext& c) {
   b.colorWriteMask = uint8_t((s.colorBuffer.colorMask[0] ? 1 : 0) | (s.colorBuffer.colorMask[1] ? 2 : 0) |
                              (s.colorBuffer.colorMask[2] ? 4 : 0) | (s.colorBuffer.colorMask[3] ? 8 : 0));
   if (s.colorBuffer.drawBuffer == GL_NONE) b.colorWriteMask = 0;
+  // Draw buffers 1.. with their own mask or blend state (glColorMaski, glEnablei, glBlendFunci).
+  const CoreFramebufferState& k = c.core30;
+  r.blendPerTarget = k.indexedColorMask || k.indexedBlendEnable || k.indexedBlendFunc || k.indexedBlendEquation;
+  for (int i = 1; r.blendPerTarget && i < kIndexedDrawBuffers; ++i) {
+    const DrawBufferColorState d = drawBufferColorState(c, i);
+    glint::BlendState& t = r.targetBlend[size_t(i - 1)];
+    t = b;
+    t.enabled = d.blend;
+    t.srcRgb = blendFactor(d.srcRgb);
+    t.dstRgb = blendFactor(d.dstRgb);
+    t.srcAlpha = blendFactor(d.srcAlpha);
+    t.dstAlpha = blendFactor(d.dstAlpha);
+    t.equationRgb = blendEquation(d.equationRgb);
+    t.equationAlpha = blendEquation(d.equationAlpha);
+    t.colorWriteMask = uint8_t((d.colorMask[0] ? 1 : 0) | (d.colorMask[1] ? 2 : 0) | (d.colorMask[2] ? 4 : 0) | (d.colorMask[3] ? 8 : 0));
+  }
   return r;
 }
 
@@ -604,6 +624,9 @@ bool prepareDraw(GlContext& c, const glint::Program** program, const glint::Rend
 void drawAttributes(GlContext& c, GLenum mode, std::span<const glint::VertexAttribute> attributes, uint32_t first,
                     uint32_t count, const glint::IndexInput* indices) {
   if (count == 0) return;
+  // GL 3.0 section 4.4.4.4: drawing into an incomplete framebuffer object is an error.
+  if (GLenum e = drawFramebufferError(c)) return setError(c, e);
+  if (!conditionalRenderPasses(c)) return;  // GL 3.0 section 2.14 (queries.cpp)
   if (drawWithProgram(c, mode, attributes, first, count, indices)) return;  // glUseProgram's program
   const glint::Program* program;
   const glint::RenderState* state;

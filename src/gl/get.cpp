@@ -72,6 +72,10 @@ bool queryState(GlContext& c, GLenum pname, Values& r) {
       r.kind = Kind::Normalized;
     return true;
   }
+  if (int n = queryCoreFramebufferState(c, pname, tmp)) {  // GL 3.0 framebuffer state (fbo.cpp)
+    for (int i = 0; i < n; ++i) r.put(tmp[i]);
+    return true;
+  }
   if (int n = getEvalStateValues(c.eval, pname, tmp)) {
     for (int i = 0; i < n; ++i) r.put(tmp[i]);
     return true;
@@ -174,7 +178,7 @@ bool queryState(GlContext& c, GLenum pname, Values& r) {
       r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->drawBuffer : s.colorBuffer.drawBuffer);
       return true;
     case GL_READ_BUFFER:
-      r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->readBuffer : s.readBuffer);
+      r.put(c.core30.readFramebuffer ? c.framebuffers[c.core30.readFramebuffer]->readBuffer : s.readBuffer);
       return true;
     case GL_MAX_DRAW_BUFFERS_ARB: r.put(kMaxDrawBuffersArb); return true;
     case GL_DRAW_BUFFER0_ARB: r.put(c.boundFramebuffer ? c.framebuffers[c.boundFramebuffer]->drawBuffer : s.colorBuffer.drawBuffer); return true;
@@ -332,6 +336,24 @@ GLINT_GL_API GLenum GLAPIENTRY glGetError(void) {
   });
 }
 
+namespace glint::gl {
+const char* extensionsString() {
+  return "GL_ARB_draw_buffers GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_texture_cube_map "
+         "GL_ARB_vertex_buffer_object GL_ARB_depth_texture "
+         "GL_ARB_shadow GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar "
+         "GL_ARB_texture_env_dot3 GL_ARB_point_parameters GL_ARB_transpose_matrix GL_ARB_window_pos "
+         "GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_blend_color GL_EXT_blend_minmax "
+         "GL_EXT_blend_subtract GL_EXT_blend_func_separate GL_EXT_framebuffer_object GL_EXT_texture3D "
+         "GL_EXT_texture_object GL_EXT_vertex_array GL_EXT_secondary_color GL_EXT_fog_coord "
+         "GL_EXT_multi_draw_arrays GL_EXT_draw_range_elements GL_EXT_stencil_wrap GL_EXT_stencil_two_side "
+         "GL_EXT_texture_lod_bias GL_EXT_texture_edge_clamp GL_EXT_rescale_normal "
+         "GL_EXT_separate_specular_color GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
+         "GL_SGIS_texture_lod GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader "
+         "GL_ARB_shading_language_100 GL_ARB_tessellation_shader GL_ARB_vertex_array_object "
+         "GL_ARB_explicit_attrib_location";
+}
+}  // namespace glint::gl
+
 GLINT_GL_API const GLubyte* GLAPIENTRY glGetString(GLenum name) {
   return immediateReturn<const GLubyte*>(nullptr, [&](GlContext& c) -> const GLubyte* {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION), nullptr;
@@ -341,20 +363,9 @@ GLINT_GL_API const GLubyte* GLAPIENTRY glGetString(GLenum name) {
       case GL_VERSION: return reinterpret_cast<const GLubyte*>(contextVersionString(c));
       case GL_SHADING_LANGUAGE_VERSION: return reinterpret_cast<const GLubyte*>(shadingLanguageVersionString(c));
       case GL_EXTENSIONS:
-        return reinterpret_cast<const GLubyte*>(
-            "GL_ARB_draw_buffers GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_texture_cube_map "
-            "GL_ARB_vertex_buffer_object GL_ARB_depth_texture "
-            "GL_ARB_shadow GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar "
-            "GL_ARB_texture_env_dot3 GL_ARB_point_parameters GL_ARB_transpose_matrix GL_ARB_window_pos "
-            "GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat GL_EXT_blend_color GL_EXT_blend_minmax "
-            "GL_EXT_blend_subtract GL_EXT_blend_func_separate GL_EXT_framebuffer_object GL_EXT_texture3D "
-            "GL_EXT_texture_object GL_EXT_vertex_array GL_EXT_secondary_color GL_EXT_fog_coord "
-            "GL_EXT_multi_draw_arrays GL_EXT_draw_range_elements GL_EXT_stencil_wrap GL_EXT_stencil_two_side "
-            "GL_EXT_texture_lod_bias GL_EXT_texture_edge_clamp GL_EXT_rescale_normal "
-            "GL_EXT_separate_specular_color GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
-            "GL_SGIS_texture_lod GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader "
-            "GL_ARB_shading_language_100 GL_ARB_tessellation_shader GL_ARB_vertex_array_object "
-            "GL_ARB_explicit_attrib_location");
+        // GL 3.1 removed GL_EXTENSIONS from glGetString (glGetStringi lists them).
+        if (coreProfile(c)) return setError(c, GL_INVALID_ENUM), nullptr;
+        return reinterpret_cast<const GLubyte*>(extensionsString());
       default: return setError(c, GL_INVALID_ENUM), nullptr;
     }
   });

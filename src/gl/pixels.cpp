@@ -654,7 +654,7 @@ GLINT_GL_API void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsiz
     if (e == GL_NO_ERROR && format == GL_COLOR_INDEX) e = GL_INVALID_OPERATION;  // RGBA context
     if (e != GL_NO_ERROR) return setError(c, e);
     glint::Framebuffer* fb = readFramebuffer(c);
-    if (c.boundFramebuffer != 0 && (!fb || !fb->isComplete())) return setError(c, GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    if (c.core30.readFramebuffer != 0 && (!fb || !fb->isComplete())) return setError(c, GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
     const PixelKind kind = pixelKindOf(format);
     if (kind == PixelKind::Depth && !(fb && fb->depth())) return setError(c, GL_INVALID_OPERATION);
     if (kind == PixelKind::Stencil && !(fb && fb->stencil())) return setError(c, GL_INVALID_OPERATION);

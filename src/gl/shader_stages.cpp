@@ -38,6 +38,8 @@ Primitive primitiveClass(GLenum mode) {
 }  // namespace
 
 GLenum programDrawModeError(GlContext& c, GLenum mode) {
+  // An incomplete draw framebuffer object comes first, as in Mesa (fbo.cpp).
+  if (GLenum e = drawFramebufferError(c)) return e;
   const ShaderState* s = shaderStateIfAny(c);
   const ProgramObject* p = s && s->current && s->current->program ? s->current.get() : nullptr;
   const bool tessellation = p && p->layouts.tessEvaluation;

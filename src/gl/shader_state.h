@@ -147,6 +147,8 @@ void markCoreProfile(GlContext& c, int major, int minor);
 // get.cpp's glGetString(GL_VERSION) / (GL_SHADING_LANGUAGE_VERSION).
 const char* contextVersionString(GlContext& c);
 const char* shadingLanguageVersionString(GlContext& c);
+// get.cpp: the space-separated extension names (glGetString(GL_EXTENSIONS) of a compatibility context).
+const char* extensionsString();
 
 // state.cpp's glEnable / glDisable / glIsEnabled fallback: the flag of a GL 2.0 program enable,
 // null for other caps.

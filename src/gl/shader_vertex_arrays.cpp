@@ -69,7 +69,7 @@ void bindVertexArray(GlContext& c, GLuint name) {
 // (shader_objects.cpp isShaderType), so it does not list GL_ARB_tessellation_shader.
 std::vector<std::string> extensionNames(bool tessellation) {
   std::vector<std::string> names;
-  const char* all = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  const char* all = extensionsString();
   for (const char* p = all; p && *p;) {
     const char* end = std::strchr(p, ' ');
     if (!end) end = p + std::strlen(p);

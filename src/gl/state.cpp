@@ -101,22 +101,6 @@ bool validStencilOp(GLenum op) {
     default: return false;
   }
 }
-bool validBlendFactor(GLenum f, bool isSource) {
-  switch (f) {
-    case GL_ZERO: case GL_ONE: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
-    case GL_ONE_MINUS_DST_ALPHA: case GL_CONSTANT_COLOR: case GL_ONE_MINUS_CONSTANT_COLOR: case GL_CONSTANT_ALPHA:
-    case GL_ONE_MINUS_CONSTANT_ALPHA: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR:
-    case GL_ONE_MINUS_DST_COLOR:
-      return true;  // GL 1.4 allows SRC_COLOR as source and DST_COLOR as destination factors
-    // Also as a destination factor: GL 1.5 allows it for sources only, but Mesa's contexts (and
-    // GL 4.x) accept it for both, and programs written against Mesa rely on that.
-    case GL_SRC_ALPHA_SATURATE: (void)isSource; return true;
-    default: return false;
-  }
-}
-bool validBlendEquation(GLenum e) {
-  return e == GL_FUNC_ADD || e == GL_FUNC_SUBTRACT || e == GL_FUNC_REVERSE_SUBTRACT || e == GL_MIN || e == GL_MAX;
-}
 bool validFace(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
 float clamp01(float v) { return std::clamp(v, 0.0f, 1.0f); }
 
@@ -126,6 +110,7 @@ void setCapability(GlContext& c, GLenum cap, bool on) {
   bool* flag = capabilityFlag(c, cap);
   if (!flag) return setError(c, GL_INVALID_ENUM);
   *flag = on;
+  if (cap == GL_BLEND) c.core30.indexedBlendEnable = false;  // every draw buffer (color_indexed.cpp)
   // Section 2.14.3: from the moment COLOR_MATERIAL is enabled the selected material properties
   // track the current colour, so they take it now, not at the next glColor.
   if (cap == GL_COLOR_MATERIAL && on) setCurrentColor(c, c.s.current.color);
@@ -155,6 +140,23 @@ void forStencilFaces(GlContext& c, GLenum face, F&& f) {
 }
 
 }  // namespace
+
+bool validBlendFactor(GLenum f, bool isSource) {
+  switch (f) {
+    case GL_ZERO: case GL_ONE: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
+    case GL_ONE_MINUS_DST_ALPHA: case GL_CONSTANT_COLOR: case GL_ONE_MINUS_CONSTANT_COLOR: case GL_CONSTANT_ALPHA:
+    case GL_ONE_MINUS_CONSTANT_ALPHA: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR:
+      return true;  // GL 1.4 allows SRC_COLOR as source and DST_COLOR as destination factors
+    // Also as a destination factor: GL 1.5 allows it for sources only, but Mesa's contexts (and
+    // GL 4.x) accept it for both, and programs written against Mesa rely on that.
+    case GL_SRC_ALPHA_SATURATE: (void)isSource; return true;
+    default: return false;
+  }
+}
+bool validBlendEquation(GLenum e) {
+  return e == GL_FUNC_ADD || e == GL_FUNC_SUBTRACT || e == GL_FUNC_REVERSE_SUBTRACT || e == GL_MIN || e == GL_MAX;
+}
 }  // namespace glint::gl
 
 using namespace glint::gl;
@@ -218,6 +220,7 @@ GLINT_GL_API void GLAPIENTRY glBlendFuncSeparate(GLenum srcRgb, GLenum dstRgb, G
     c.s.colorBuffer.blendDstRgb = dstRgb;
     c.s.colorBuffer.blendSrcAlpha = srcAlpha;
     c.s.colorBuffer.blendDstAlpha = dstAlpha;
+    c.core30.indexedBlendFunc = false;
   });
 }
 GLINT_GL_ALIAS(glBlendFuncSeparateEXT, glBlendFuncSeparate);
@@ -228,6 +231,7 @@ GLINT_GL_API void GLAPIENTRY glBlendEquation(GLenum mode) {
     if (!beginStateChange(c)) return;
     if (!validBlendEquation(mode)) return setError(c, GL_INVALID_ENUM);
     c.s.colorBuffer.blendEquationRgb = c.s.colorBuffer.blendEquationAlpha = mode;
+    c.core30.indexedBlendEquation = false;
   });
 }
 GLINT_GL_ALIAS(glBlendEquationEXT, glBlendEquation);
@@ -237,6 +241,7 @@ GLINT_GL_API void GLAPIENTRY glBlendEquationSeparate(GLenum rgb, GLenum alpha) {
     if (!validBlendEquation(rgb) || !validBlendEquation(alpha)) return setError(c, GL_INVALID_ENUM);
     c.s.colorBuffer.blendEquationRgb = rgb;
     c.s.colorBuffer.blendEquationAlpha = alpha;
+    c.core30.indexedBlendEquation = false;
   });
 }
 GLINT_GL_ALIAS(glBlendEquationSeparateATI, glBlendEquationSeparate);
@@ -259,6 +264,7 @@ GLINT_GL_API void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, 
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;
     c.s.colorBuffer.colorMask = {r != 0, g != 0, b != 0, a != 0};
+    c.core30.indexedColorMask = false;
   });
 }
 GLINT_GL_API void GLAPIENTRY glIndexMask(GLuint mask) {
@@ -391,7 +397,7 @@ GLINT_GL_API void GLAPIENTRY glClear(GLbitfield mask) {
       return setError(c, GL_INVALID_VALUE);
     glint::Framebuffer* fb = drawFramebuffer(c);
     if (c.boundFramebuffer != 0 && (!fb || !fb->isComplete())) return setError(c, GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
-    if (!fb || c.feedback.renderMode != GL_RENDER) return;
+    if (!fb || c.feedback.renderMode != GL_RENDER || !conditionalRenderPasses(c)) return;
     const ServerAttribs& s = c.s;
     glint::ClearRequest r;
     r.color = (mask & GL_COLOR_BUFFER_BIT) && s.colorBuffer.drawBuffer != GL_NONE;
@@ -612,11 +618,22 @@ GLINT_GL_ALIAS(glSampleCoverageARB, glSampleCoverage);
 
 namespace {
 bool validColorBuffer(GlContext& c, GLenum buf, bool forRead) {
-  if (c.boundFramebuffer != 0)
-    return buf == GL_NONE || (buf >= GL_COLOR_ATTACHMENT0_EXT && buf < GL_COLOR_ATTACHMENT0_EXT + kMaxColorAttachmentsExt);
+  // GL 3.0 section 4.2.1: a colour attachment beyond the implementation's count, or a window
+  // buffer name while a framebuffer object is bound (and an attachment without one), is
+  // INVALID_OPERATION, as in Mesa. glReadBuffer acts on the read framebuffer.
+  const bool attachment = buf >= GL_COLOR_ATTACHMENT0 && buf < GL_COLOR_ATTACHMENT0 + 32;
+  if ((forRead ? c.core30.readFramebuffer : c.boundFramebuffer) != 0) {
+    if (buf == GL_NONE || (buf >= GL_COLOR_ATTACHMENT0 && buf < GL_COLOR_ATTACHMENT0 + kMaxColorAttachmentsExt)) return true;
+    const bool windowBuffer = (buf >= GL_FRONT_LEFT && buf <= GL_FRONT_AND_BACK) || (buf >= GL_AUX0 && buf <= GL_AUX3);
+    setError(c, attachment || windowBuffer ? GL_INVALID_OPERATION : GL_INVALID_ENUM);
+    return false;
+  }
+  if (attachment) {
+    setError(c, GL_INVALID_OPERATION);
+    return false;
+  }
   // A single-buffered, monoscopic window: only the front-left buffer exists (section 4.2.1).
   // Like Mesa, GL_BACK / GL_BACK_LEFT name that same buffer, and GL_NONE is a valid read buffer.
-  (void)forRead;
   switch (buf) {
     case GL_NONE: return true;
     case GL_FRONT: case GL_LEFT: case GL_FRONT_LEFT: case GL_FRONT_AND_BACK: case GL_BACK: case GL_BACK_LEFT: return true;
@@ -696,11 +713,11 @@ GLINT_GL_API void GLAPIENTRY glReadBuffer(GLenum mode) {
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;
     GLenum before = c.error;
-    if (!validColorBuffer(c, mode, c.boundFramebuffer == 0)) {
+    if (!validColorBuffer(c, mode, true)) {
       if (c.error == before) setError(c, GL_INVALID_ENUM);
       return;
     }
-    if (c.boundFramebuffer != 0) c.framebuffers[c.boundFramebuffer]->readBuffer = mode;
+    if (c.core30.readFramebuffer != 0) c.framebuffers[c.core30.readFramebuffer]->readBuffer = mode;
     else c.s.readBuffer = mode;
   });
 }

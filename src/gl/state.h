@@ -16,6 +16,9 @@ const std::vector<GLenum>& allCapabilities();
 ClientArray* clientArray(GlContext& c, GLenum array);
 // A plane equation given in object coordinates, transformed to eye space (section 2.12).
 glint::Vec4 planeToEye(const glint::Mat4& eyeFromObject, const glint::Vec4& plane);
+// Valid glBlendFunc factors and glBlendEquation modes (state.cpp; also for the indexed forms).
+bool validBlendFactor(GLenum f, bool isSource);
+bool validBlendEquation(GLenum e);
 // Section 6.1.2: a colour / normal component queried as an integer.
 GLint integerFromNormalized(float v);
 

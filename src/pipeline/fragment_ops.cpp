@@ -345,11 +345,11 @@ void writeRgba32f(const BlendState& bs, Image& image, const PixelBlock& block, V
 }  // namespace
 
 void writeColors(const DrawContext& draw, const PixelBlock& block, const FragmentOutput& out, Mask mask) {
-  const BlendState& bs = draw.state.blend;
   const int outputs = draw.program->colorOutputCount;
   for (int i = 0; i < kMaxColorAttachments; ++i) {
     Image* image = draw.target->color(i);
     if (!image) continue;
+    const BlendState& bs = i > 0 && draw.state.blendPerTarget ? draw.state.targetBlend[size_t(i - 1)] : draw.state.blend;
     // One output feeds every attachment (gl_FragColor); several map one to one.
     const Vec4v& color = outputs <= 1 ? out.color[0] : out.color[std::min(i, outputs - 1)];
     if (outputs > 1 && i >= outputs) continue;
