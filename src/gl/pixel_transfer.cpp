@@ -457,7 +457,7 @@ bool packImage(const PixelStoreModes& store, const PixelTransferState& transfer,
           case PixelKind::Color: {
             Vec4 c = in[o];
             if (options.applyTransfer) c = transferColor(transfer, c);
-            c = clamp(c, 0.0f, 1.0f);
+            if (options.clampColor) c = clamp(c, 0.0f, 1.0f);
             for (int i = 0; i < f.count; ++i) {
               if (f.dest[i] == kLum) {
                 // Section 4.3.2: L = R + G + B, clamped; glGetTexImage takes L from R (6.1.4).

@@ -141,6 +141,9 @@ struct PackOptions {
   bool applyTransfer = true;     // glReadPixels applies transfer; glGetTexImage does not
   bool luminanceFromRed = false;  // glGetTexImage: L = R (section 6.1.4); ReadPixels: L = R+G+B
   bool image3D = false;
+  // Colours clamped to [0, 1] after the transfer (GL 3.0 4.3.2: CLAMP_READ_COLOR, TRUE or
+  // FIXED_ONLY with a fixed-point buffer); the integer conversions clamp to their range anyway.
+  bool clampColor = true;
 };
 
 // Writes w x h x d groups from `in` (layout as unpackImage's output: RGBA, or depth / stencil in x)

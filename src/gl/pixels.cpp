@@ -658,11 +658,19 @@ GLINT_GL_API void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsiz
     const PixelKind kind = pixelKindOf(format);
     if (kind == PixelKind::Depth && !(fb && fb->depth())) return setError(c, GL_INVALID_OPERATION);
     if (kind == PixelKind::Stencil && !(fb && fb->stencil())) return setError(c, GL_INVALID_OPERATION);
+    // GL 3.0 section 4.3.2: reading colour with no read buffer (GL_NONE, or an attachment
+    // point with nothing attached) is an error; compatibility contexts keep reading zeros.
+    if (kind == PixelKind::Color && fb && coreProfile(c) && !readColorImage(c)) return setError(c, GL_INVALID_OPERATION);
     if (!fb || !pixels || width == 0 || height == 0) return;
     flushRendering(c);
     const glint::Image* img = kind == PixelKind::Color ? readColorImage(c) : kind == PixelKind::Depth ? fb->depth() : fb->stencil();
     const std::vector<Vec4> groups = readRect(img, kind, x, y, width, height);
-    packImage(c.pixels.pack, c.pixels.transfer, width, height, 1, format, type, groups.data(), pixels, &e);
+    // glClampColor(GL_CLAMP_READ_COLOR): TRUE clamps every buffer's colours to [0, 1], FIXED_ONLY
+    // (the default) those of fixed-point buffers, FALSE none.
+    PackOptions options;
+    const GLenum clamp = c.core30.clampReadColor;
+    options.clampColor = clamp == GL_TRUE || (clamp == GL_FIXED_ONLY && !(img && img->format() == glint::Format::RGBA32F));
+    packImage(c.pixels.pack, c.pixels.transfer, width, height, 1, format, type, groups.data(), pixels, &e, options);
   });
 }
 

@@ -1,6 +1,7 @@
 // Render targets: several colour attachments written by one program (MRT), one output broadcast
 // to every attachment, mixed RGBA8 / RGBA32F attachments, rendering into an Image that is then
-// read back and drawn over again (render to texture), and float precision of RGBA32F targets.
+// read back and drawn over again (render to texture), float precision of RGBA32F targets, and
+// per-target blend state and write masks (RenderState::blendPerTarget).
 #include <gtest/gtest.h>
 
 #include "support/render.h"
@@ -184,6 +185,61 @@ TEST(Targets, Rgba32fKeepsFloatPrecision) {
   EXPECT_EQ(v.y, 12345.678f);
   EXPECT_EQ(v.z, -0.001f);
   EXPECT_EQ(v.w, 1.0f / 3.0f);
+}
+
+
+// RenderState::blendPerTarget: target 0 keeps `blend`, targets 1.. their own enable, factors,
+// equation and write mask (GL 3.0 glColorMaski / glEnablei, GL 4.0 glBlendFunci); without it
+// `blend` applies to every target.
+TEST(Targets, PerTargetBlendAndWriteMask) {
+  for (bool perTarget : {false, true}) {
+    Device device(1);
+    Framebuffer fb;
+    Image a(Format::RGBA8, 8, 8), b(Format::RGBA8, 8, 8), c(Format::RGBA32F, 8, 8);
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) {
+        a.row<uint32_t>(y)[x] = test::rgba8(0, 0, 128, 255);
+        b.row<uint32_t>(y)[x] = test::rgba8(128, 64, 128, 255);
+      }
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x)
+        for (int k = 0; k < 4; ++k) c.row<float>(y)[4 * x + k] = k == 2 ? 0.5f : 1.0f;
+    fb.setColor(0, &a);
+    fb.setColor(1, &b);
+    fb.setColor(2, &c);
+    test::ConstantProgram red(Vec4(1, 0, 0, 1));
+    RenderState state;
+    state.viewport = Viewport{0, 0, 8, 8, 0, 1};
+    state.blend.colorWriteMask = 0x1 | 0x8;  // target 0: red and alpha only
+    state.blendPerTarget = perTarget;
+    state.targetBlend[0].enabled = true;  // target 1: destination minus source
+    state.targetBlend[0].dstRgb = state.targetBlend[0].dstAlpha = BlendFactor::One;
+    state.targetBlend[0].equationRgb = state.targetBlend[0].equationAlpha = BlendEquation::ReverseSubtract;
+    state.targetBlend[1].colorWriteMask = 0x2;  // target 2: green only
+    auto quad = test::fullscreenQuad(Vec4(1.0f));
+    auto attributes = test::vertexAttributes(quad);
+    DrawCall call;
+    call.attributes = attributes;
+    call.count = 6;
+    call.program = &red.program;
+    call.state = &state;
+    call.target = &fb;
+    ASSERT_TRUE(device.draw(call));
+    device.flush();
+    EXPECT_EQ(a.row<uint32_t>(4)[4], test::rgba8(255, 0, 128, 255));
+    const float* p = c.row<float>(4) + 4 * 4;
+    if (perTarget) {
+      EXPECT_EQ(b.row<uint32_t>(4)[4], test::rgba8(0, 64, 128, 0));  // (0.5,0.25,0.5,1) - (1,0,0,1), clamped
+      EXPECT_EQ(p[0], 1.0f);
+      EXPECT_EQ(p[1], 0.0f);  // the written green
+      EXPECT_EQ(p[2], 0.5f);
+    } else {
+      EXPECT_EQ(b.row<uint32_t>(4)[4], test::rgba8(255, 64, 128, 255));  // target 0's mask, no blending
+      EXPECT_EQ(p[0], 1.0f);
+      EXPECT_EQ(p[1], 1.0f);  // green masked off
+      EXPECT_EQ(p[2], 0.5f);
+    }
+  }
 }
 
 }  // namespace

@@ -212,6 +212,37 @@ void draw(void)
     printf("extensions-null %d\n", ext == NULL); report("getstring-extensions");
     glGetStringi(GL_EXTENSIONS, 0); report("getstringi-0");
 
+    /* Reading colour: CLAMP_READ_COLOR on a float buffer; no read buffer. */
+    GLuint ffb, frb;
+    glGenFramebuffers(1, &ffb);
+    glGenRenderbuffers(1, &frb);
+    glBindRenderbuffer(GL_RENDERBUFFER, frb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, 4, 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, ffb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, frb);
+    status("float");
+    const GLfloat outside[4] = {2.0f, -1.0f, 0.5f, 1.0f};
+    glClearBufferfv(GL_COLOR, 0, outside);
+    GLfloat px[4] = {0, 0, 0, 0};
+    glClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_FLOAT, px);
+    printf("clamp-false %.2f %.2f %.2f %.2f\n", px[0], px[1], px[2], px[3]);
+    glClampColor(GL_CLAMP_READ_COLOR, GL_TRUE);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_FLOAT, px);
+    printf("clamp-true %.2f %.2f %.2f %.2f\n", px[0], px[1], px[2], px[3]);
+    glClampColor(GL_CLAMP_READ_COLOR, GL_FIXED_ONLY);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_FLOAT, px);
+    printf("clamp-fixed-only %.2f %.2f %.2f %.2f\n", px[0], px[1], px[2], px[3]);
+    glGetIntegerv(GL_CLAMP_READ_COLOR, &v); printf("clamp-read-color 0x%04x\n", v);
+    report("float-reads");
+    glReadBuffer(GL_NONE);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_FLOAT, px); report("readpixels-no-readbuffer");
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_FLOAT, px); report("readpixels-empty-attachment");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &ffb);
+    glDeleteRenderbuffers(1, &frb);
+
     glDeleteFramebuffers(-1, fbo); report("delete-fb-neg");
     glDeleteRenderbuffers(-1, rb); report("delete-rb-neg");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
