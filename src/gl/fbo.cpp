@@ -667,7 +667,7 @@ void renderbufferStorage(GlContext& c, GLenum target, GLsizei samples, GLenum in
   }
 }
 
-void getRenderbufferParameter(GlContext& c, GLenum target, GLenum pname, GLint* params, bool ext) {
+void getRenderbufferParameter(GlContext& c, GLenum target, GLenum pname, GLint* params) {
   if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
   if (target != GL_RENDERBUFFER) return setError(c, GL_INVALID_ENUM);
   if (c.boundRenderbuffer == 0) return setError(c, GL_INVALID_OPERATION);
@@ -688,7 +688,6 @@ void getRenderbufferParameter(GlContext& c, GLenum target, GLenum pname, GLint* 
     case GL_RENDERBUFFER_STENCIL_SIZE: *params = d.stencil; break;
     default: setError(c, GL_INVALID_ENUM);
   }
-  (void)ext;
 }
 
 GLboolean isRenderbuffer(GlContext& c, GLuint renderbuffer) {
@@ -749,7 +748,7 @@ GLINT_GL_API void GLAPIENTRY glRenderbufferStorageEXT(GLenum target, GLenum inte
   immediate([&](GlContext& c) { renderbufferStorage(c, target, 0, internalFormat, width, height, true); });
 }
 GLINT_GL_API void GLAPIENTRY glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint* params) {
-  immediate([&](GlContext& c) { getRenderbufferParameter(c, target, pname, params, true); });
+  immediate([&](GlContext& c) { getRenderbufferParameter(c, target, pname, params); });
 }
 
 // -- GL 3.0 / ARB_framebuffer_object. In a core context names must come from glGen*.
@@ -815,7 +814,7 @@ GLINT_GL_API void GLAPIENTRY glRenderbufferStorageMultisample(GLenum target, GLs
 }
 GLINT_GL_ALIAS(glRenderbufferStorageMultisampleEXT, glRenderbufferStorageMultisample);
 GLINT_GL_API void GLAPIENTRY glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint* params) {
-  immediate([&](GlContext& c) { getRenderbufferParameter(c, target, pname, params, false); });
+  immediate([&](GlContext& c) { getRenderbufferParameter(c, target, pname, params); });
 }
 
 GLINT_GL_API void GLAPIENTRY glGenerateMipmapEXT(GLenum target) {
