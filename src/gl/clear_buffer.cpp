@@ -7,7 +7,7 @@
 // float) buffer, which the spec leaves undefined. Errors as Mesa's (clear.c): a buffer the form
 // does not take is INVALID_ENUM, a draw buffer index out of range INVALID_VALUE, an incomplete
 // draw framebuffer INVALID_FRAMEBUFFER_OPERATION. Consumes GlContext (context.h) and its Device.
-#include <cmath>
+#include <algorithm>
 
 #include "gl/draw.h"
 
@@ -39,9 +39,6 @@ void clearBuffer(GlContext& c, ClearForm form, GLenum buffer, GLint drawBuffer, 
     if (!image) return;  // GL_NONE: nothing to clear
     r.color = true;
     r.colorValue = color;
-    // As glClear (state.cpp): an 8-bit target gets the value rounded half to even, as Mesa.
-    if (image->format() == glint::Format::RGBA8)
-      for (int i = 0; i < 4; ++i) r.colorValue[i] = std::nearbyint(std::clamp(color[i], 0.0f, 1.0f) * 255.0f) / 255.0f;
     const DrawBufferColorState d = drawBufferColorState(c, drawBuffer);
     r.colorWriteMask = uint8_t((d.colorMask[0] ? 1 : 0) | (d.colorMask[1] ? 2 : 0) | (d.colorMask[2] ? 4 : 0) | (d.colorMask[3] ? 8 : 0));
     auto target = std::make_shared<glint::Framebuffer>();
