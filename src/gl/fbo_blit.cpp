@@ -9,6 +9,7 @@
 // Consumes GlContext (context.h) and the framebuffer object helpers of fbo.cpp (draw.h).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "gl/draw.h"
@@ -85,11 +86,12 @@ void forEachPixel(const GlContext& c, const BlitRect& r, int width, int height, 
   if (sc.enabled) {
     x0 = std::max(x0, sc.x);
     y0 = std::max(y0, sc.y);
-    x1 = std::min(x1, sc.x + sc.width);
-    y1 = std::min(y1, sc.y + sc.height);
+    x1 = int(std::min<int64_t>(x1, int64_t(sc.x) + sc.width));
+    y1 = int(std::min<int64_t>(y1, int64_t(sc.y) + sc.height));
   }
-  const double sx = double(r.srcX1 - r.srcX0) / double(r.dstX1 - r.dstX0);
-  const double sy = double(r.srcY1 - r.srcY0) / double(r.dstY1 - r.dstY0);
+  // In double: the rectangles may span the whole int range.
+  const double sx = (double(r.srcX1) - r.srcX0) / (double(r.dstX1) - r.dstX0);
+  const double sy = (double(r.srcY1) - r.srcY0) / (double(r.dstY1) - r.dstY0);
   for (int y = y0; y < y1; ++y) {
     const double v = r.srcY0 + (y + 0.5 - r.dstY0) * sy;
     for (int x = x0; x < x1; ++x) visit(x, y, r.srcX0 + (x + 0.5 - r.dstX0) * sx, v);
