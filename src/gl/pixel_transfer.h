@@ -149,7 +149,9 @@ struct PackOptions {
   bool luminanceFromRed = false;  // glGetTexImage: L = R (section 6.1.4); ReadPixels: L = R+G+B
   bool image3D = false;
   bool integerSigned = false;  // *_INTEGER formats: the groups' 32-bit patterns are signed integers
-  bool clampColor = true;      // float colour sources (float textures, GL 3.0) are packed unclamped
+  // Colours clamped to [0, 1] after the transfer (GL 3.0 4.3.2: CLAMP_READ_COLOR, TRUE or
+  // FIXED_ONLY with a fixed-point buffer); the integer conversions clamp to their range anyway.
+  bool clampColor = true;
 };
 
 // Writes w x h x d groups from `in` (layout as unpackImage's output: RGBA, or depth / stencil in x)

@@ -659,11 +659,14 @@ GLINT_GL_API void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsiz
     if (e == GL_NO_ERROR && format == GL_COLOR_INDEX) e = GL_INVALID_OPERATION;  // RGBA context
     if (e != GL_NO_ERROR) return setError(c, e);
     glint::Framebuffer* fb = readFramebuffer(c);
-    if (c.boundFramebuffer != 0 && (!fb || !fb->isComplete())) return setError(c, GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    if (c.core30.readFramebuffer != 0 && (!fb || !fb->isComplete())) return setError(c, GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
     const PixelKind kind = pixelKindOf(format);
     if (kind == PixelKind::Depth && !(fb && fb->depth())) return setError(c, GL_INVALID_OPERATION);
     if (kind == PixelKind::Stencil && !(fb && fb->stencil())) return setError(c, GL_INVALID_OPERATION);
     if (kind == PixelKind::DepthStencil && !(fb && fb->depth() && fb->stencil())) return setError(c, GL_INVALID_OPERATION);
+    // GL 3.0 section 4.3.2: reading colour with no read buffer (GL_NONE, or an attachment
+    // point with nothing attached) is an error; compatibility contexts keep reading zeros.
+    if (kind == PixelKind::Color && fb && coreProfile(c) && !readColorImage(c)) return setError(c, GL_INVALID_OPERATION);
     if (!fb || !pixels || width == 0 || height == 0) return;
     flushRendering(c);
     const glint::Image* img = kind == PixelKind::Color ? readColorImage(c) : kind == PixelKind::Stencil ? fb->stencil() : fb->depth();
@@ -672,10 +675,12 @@ GLINT_GL_API void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsiz
       const std::vector<Vec4> stencil = readRect(fb->stencil(), PixelKind::Stencil, x, y, width, height);
       for (size_t i = 0; i < groups.size(); ++i) groups[i].y = stencil[i].x;
     }
-    PackOptions o;
-    // GL 3.0 CLAMP_READ_COLOR's default, FIXED_ONLY: float colour buffers read back unclamped.
-    o.clampColor = !(img && img->format() == glint::Format::RGBA32F);
-    packImage(c.pixels.pack, c.pixels.transfer, width, height, 1, format, type, groups.data(), pixels, &e, o);
+    // glClampColor(GL_CLAMP_READ_COLOR): TRUE clamps every buffer's colours to [0, 1], FIXED_ONLY
+    // (the default) those of fixed-point buffers, FALSE none.
+    PackOptions options;
+    const GLenum clamp = c.core30.clampReadColor;
+    options.clampColor = clamp == GL_TRUE || (clamp == GL_FIXED_ONLY && !(img && img->format() == glint::Format::RGBA32F));
+    packImage(c.pixels.pack, c.pixels.transfer, width, height, 1, format, type, groups.data(), pixels, &e, options);
   });
 }
 

@@ -137,12 +137,12 @@ bool formatsAgree(GLenum internalFormat, GLenum format) {
   return depthInternal == depthFormat;
 }
 
-bool isPowerOfTwo(int v) { return v > 0 && (v & (v - 1)) == 0; }
-
-// Section 3.8.1's size rules: 2^n + 2*border (GL 1.5 without ARB_texture_non_power_of_two).
+// Section 3.8.1's size rules as of GL 2.0 (ARB_texture_non_power_of_two): any size of at least
+// 2 * border, the image inside the border at most the maximum. The contexts report 2.1 or later,
+// and Mesa accepts non-power-of-two images in every context.
 bool validSize(int size, int border, int maxSize) {
   int inner = size - 2 * border;
-  return size >= 0 && inner >= 0 && (inner == 0 || isPowerOfTwo(inner)) && inner <= maxSize;
+  return size >= 0 && inner >= 0 && inner <= maxSize;
 }
 }  // namespace
 

@@ -6,11 +6,11 @@
 // updateUniformBlocks) each block of the program reads the bytes of the range bound to its
 // binding point; the block's uniforms are reloaded only when those bytes changed.
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
+#include "gl/fbo_core.h"
 #include "gl/shader_state.h"
 
 namespace glint::gl {
@@ -43,11 +43,6 @@ void unbindDeletedBuffer(GlContext& c, const BufferObject* buffer) {
 }
 
 namespace {
-
-bool coreProfile(const GlContext& c) {
-  const ShaderState* s = shaderStateIfAny(c);
-  return s && s->coreMajor > 0;
-}
 
 // The blocks of `p`'s current link (bindings start at layout(binding) or 0, section 2.11.4).
 ProgramBlocks& programBlocks(GlContext& c, ProgramObject& p) {
@@ -208,7 +203,7 @@ int queryBufferState(GlContext& c, GLenum pname, double* v) {
 int64_t queryInteger64State(GlContext& c, GLenum pname) {
   if (pname == GL_TIMESTAMP) {
     flushRendering(c);  // GL 3.3 section 6.1.9: the time after all previous commands completed
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return int64_t(timestampNanoseconds());  // the clock of the timer queries (queries.cpp)
   }
   return kMaxServerWaitTimeout;
 }

@@ -229,7 +229,12 @@ TEST_F(GlState, TextureObjectsBindAndQuery) {
   GLint w = 0;
   GL(glGetTexLevelParameteriv)(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
   EXPECT_EQ(w, 4);
-  GL(glTexImage2D)(GL_TEXTURE_2D, 0, GL_RGBA, 3, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);  // not a power of two
+  // GL 2.0: any size (ARB_texture_non_power_of_two); negative sizes are INVALID_VALUE.
+  GL(glTexImage2D)(GL_TEXTURE_2D, 0, GL_RGBA, 3, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
+  GL(glGetTexLevelParameteriv)(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  EXPECT_EQ(w, 3);
+  GL(glTexImage2D)(GL_TEXTURE_2D, 0, GL_RGBA, -3, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
   EXPECT_EQ(error(), GLenum(GL_INVALID_VALUE));
   GL(glBindTexture)(GL_TEXTURE_1D, t[0]);  // already a 2D texture
   EXPECT_EQ(error(), GLenum(GL_INVALID_OPERATION));
