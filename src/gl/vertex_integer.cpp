@@ -23,6 +23,8 @@ bool integerType(GLenum type) {
 // Sets generic attribute `index` to the integers v (GL 3.0 section 2.7: missing y, z = 0, w = 1).
 template <class T>
 void attribI(GLuint index, int n, const T* v) {
+  // Without a context the call does nothing, and reads nothing through `v`.
+  if (!currentContext()) return;
   uint32_t bits[4] = {0, 0, 0, 1};
   float f[4] = {0.0f, 0.0f, 0.0f, 1.0f};
   for (int k = 0; k < n; ++k) {
