@@ -537,7 +537,7 @@ GLINT_GL_API void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const 
     } catch (const std::bad_alloc&) {
       return setError(c, GL_OUT_OF_MEMORY);
     }
-    if (data) std::memcpy(b.data.data(), data, size_t(size));
+    if (data && size > 0) std::memcpy(b.data.data(), data, size_t(size));  // size 0: no store to copy into
     b.usage = usage;
     b.mapped = false;
     b.mapPointer = nullptr;

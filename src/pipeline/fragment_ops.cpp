@@ -508,7 +508,8 @@ void clearRect(Framebuffer& target, const ClearRequest& request, int x0, int y0,
       if (!image) continue;
       if (image->format() == Format::RGBA8) {
         // Ties to even, as packRgba8 (std::nearbyint in the default rounding mode).
-        auto q = [](float f) { return uint32_t(std::nearbyint(std::clamp(f, 0.0f, 1.0f) * 255.0f)); };
+        // NaN clears to 0 (std::clamp would pass it through to an undefined conversion).
+        auto q = [](float f) { return uint32_t(std::nearbyint((f > 0.0f ? std::min(f, 1.0f) : 0.0f) * 255.0f)); };
         uint32_t value = q(c.x) | q(c.y) << 8 | q(c.z) << 16 | q(c.w) << 24;
         uint32_t keep = 0;
         for (int ch = 0; ch < 4; ++ch)
