@@ -3,6 +3,15 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
+# A compiler cache when one is installed (scripts/setup.sh installs ccache): rebuilds, the sanitizer
+# builds that `make test` makes (build/fuzz, build/tsan) and fresh clones of the same sources reuse
+# earlier compilations. Paths are rewritten relative to the clone, so clones at other paths hit too.
+ifneq ($(shell command -v ccache 2>/dev/null),)
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := true
+CMAKE_FLAGS += -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache
+endif
+
 .PHONY: run test test-sanitize setup configure build bench clean
 
 run: build

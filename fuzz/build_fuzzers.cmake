@@ -11,10 +11,16 @@ endforeach()
 # -O1 and line tables only: this build runs for seconds in `make test`, so its compile time
 # counts more than its speed; stacks still name file and line.
 set(flags "-fsanitize=fuzzer-no-link -fno-sanitize-recover=undefined -gline-tables-only")
+# The compiler cache when there is one (`make` sets CCACHE_BASEDIR).
+set(launcher)
+find_program(ccache ccache)
+if(ccache)
+  set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${ccache} -DCMAKE_C_COMPILER_LAUNCHER=${ccache})
+endif()
 execute_process(
   COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BINARY_DIR}
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG"
-    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_C_COMPILER=${C}
+    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_C_COMPILER=${C} ${launcher}
     "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_C_FLAGS=${flags}"
     -DGLINT_FUZZ=ON -DGLINT_SANITIZE=address,undefined -DGLINT_BUILD_TESTS=OFF -DGLINT_BUILD_BENCHMARKS=OFF
   RESULT_VARIABLE configured)

@@ -8,7 +8,7 @@ packages=(
   libpng-dev libstb-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   mesa-common-dev libosmesa6 libosmesa6-dev libglu1-mesa libglu1-mesa-dev
   libsdl2-dev xvfb xdotool x11-apps
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev ccache
   glslang-dev spirv-tools spirv-headers
 )
 missing=()
