@@ -8,6 +8,7 @@
 
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
+#include "gl/fbo_core.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
 
@@ -476,6 +477,8 @@ GLINT_GL_API void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) {
       binding->reset();
       return;
     }
+    // GL 3.1 core: only names glGenBuffers returned (compatibility contexts may pick their own).
+    if (coreProfile(c) && !c.shared->buffers.count(buffer)) return setError(c, GL_INVALID_OPERATION);
     auto& obj = c.shared->buffers[buffer];
     if (!obj) {
       obj = std::make_shared<BufferObject>();

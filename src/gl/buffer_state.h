@@ -64,6 +64,7 @@ struct VertexDrawState {
 // A fence sync object (GL 3.2 section 5.2): signalled once the commands before it completed.
 struct SyncObject {
   bool signaled = false;
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 struct BufferState {

@@ -107,6 +107,7 @@ struct BufferObject {
   // maps everything with the bits its access names).
   int64_t mapOffset = 0, mapLength = 0;
   GLbitfield mapAccessFlags = 0;
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 // What glTexImage was told about one level (queried by glGetTexLevelParameter).
@@ -130,6 +131,7 @@ struct TextureObject {
   // Indexed [face][level].
   std::array<std::array<TextureLevelInfo, kMaxTextureLevels>, 6> levels{};
   TextureCoreParams core;  // GL 3.x parameters (texture_core.h)
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 struct RenderbufferObject {
@@ -140,6 +142,7 @@ struct RenderbufferObject {
   std::unique_ptr<glint::Image> stencilImage;  // the stencil half of a packed depth-stencil format
   int samples = 0;         // glRenderbufferStorageMultisample's count (the storage has one sample)
   bool renderable = true;  // false: a valid format glint cannot render to (GL_FRAMEBUFFER_UNSUPPORTED)
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 struct FramebufferAttachment {
@@ -160,12 +163,14 @@ struct FramebufferObject {
   glint::Framebuffer framebuffer;  // rebuilt from the attachments when used
   // Draw buffers 1.. of ARB_draw_buffers (drawBuffer is buffer 0); GL_NONE unless glDrawBuffers.
   std::array<GLenum, kMaxDrawBuffersArb - 1> moreDrawBuffers{};
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 // One display list: the recorded commands in order (each a closure replaying one GL command
 // against the context that calls the list).
 struct DisplayList {
   std::vector<std::function<void(struct GlContext&)>> commands;
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 struct SharedObjects {
@@ -574,11 +579,18 @@ struct GlContext {
   // GL 3.x buffer bindings (uniform, copy, transform feedback) and uniform-block state (buffer_state.h).
   std::shared_ptr<void> bufferPrivate;
 
+  // -- debug output (GL 4.3 chapter 20, debug_messages.h): the two enables and, once used, the
+  // log, callback, filters and groups.
+  bool debugOutput = false;             // GL_DEBUG_OUTPUT (off: OSMesa contexts are not debug contexts)
+  bool debugOutputSynchronous = false;  // GL_DEBUG_OUTPUT_SYNCHRONOUS (messages are always synchronous)
+  std::shared_ptr<struct DebugMessageState> debugMessages;
+
   // -- occlusion queries (GL 1.5 section 4.1.6A, queries.cpp); query objects are per context.
   struct QueryObject {
     bool begun = false;  // a query object once glBeginQuery used the name (glIsQuery)
     uint64_t samples = 0;  // the result: samples, 0/1 (ANY_SAMPLES_PASSED) or nanoseconds
     GLenum target = 0;     // the target it was first begun with (or GL_TIMESTAMP)
+    std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
   };
   std::unordered_map<GLuint, QueryObject> queries;  // names reserved by glGenQueries or begun
   GLuint nextQuery = 1;                              // where glGenQueries looks for a free name
@@ -607,9 +619,13 @@ struct GlContext {
 GlContext* currentContext();
 void setCurrentContext(GlContext* c);
 
-// Records `code` unless an earlier error is still unread (GL 1.5 section 2.5).
+void debugErrorMessage(GlContext& c, GLenum code);  // debug_messages.h
+
+// Records `code` unless an earlier error is still unread (GL 1.5 section 2.5). With debug output
+// on, every error is also a message, the unread ones too (GL 4.3 section 20.2).
 inline void setError(GlContext& c, GLenum code) {
   if (c.error == GL_NO_ERROR) c.error = code;
+  if (c.debugOutput) [[unlikely]] debugErrorMessage(c, code);
 }
 
 // Submits the pending immediate-mode batch (if any) as a draw. Called before any state changes.

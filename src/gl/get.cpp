@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "gl/buffer_state.h"
+#include "gl/debug_messages.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
@@ -302,6 +303,7 @@ void getValues(GLenum pname, T* out, Convert convert) {
     if (!queryState(c, pname, r)) {
       r.n = queryShaderState(c, pname, r.v);  // GL 2.x shader state and limits (shader_draw.cpp)
       if (r.n == 0) r.n = queryBufferState(c, pname, r.v);  // GL 3.x buffer bindings (uniform_buffers.cpp)
+      if (r.n == 0) r.n = queryDebugState(c, pname, r.v);   // GL 4.3 debug output (debug_messages.cpp)
       if (r.n == 0) return setError(c, GL_INVALID_ENUM);
     }
     for (int i = 0; i < r.n; ++i) out[i] = convert(r.v[i], r.kind);
@@ -371,7 +373,7 @@ const char* extensionsString() {
          "GL_EXT_separate_specular_color GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
          "GL_SGIS_texture_lod GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader "
          "GL_ARB_shading_language_100 GL_ARB_tessellation_shader GL_ARB_vertex_array_object "
-         "GL_ARB_explicit_attrib_location";
+         "GL_ARB_explicit_attrib_location GL_ARB_debug_output GL_KHR_debug";
 }
 }  // namespace glint::gl
 
@@ -406,6 +408,7 @@ GLINT_GL_API void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
       case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(a.edgeFlag.pointer); break;
       case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.texCoord[a.clientActiveTexture].pointer); break;
       default:
+        if (debugPointer(c, pname, params)) break;
         if (void* p = getFeedbackPointer(c.feedback, pname)) {
           *params = p;
           break;

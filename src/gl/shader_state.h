@@ -31,6 +31,7 @@ struct ShaderObject {
   bool deletePending = false;
   int attachCount = 0;
   std::string log;
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 // Where a program attribute (at a glint attribute location) takes its values from.
@@ -55,6 +56,7 @@ struct ProgramObject {
   std::vector<std::pair<std::string, int>> boundFragData;    // glBindFragDataLocation
   bool linked = false, validated = false, deletePending = false;
   std::string log;
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
   std::shared_ptr<glsl::Program> program;  // the last successful link
   std::vector<glsl::ActiveUniform> uniforms;  // glGetActiveUniform order
   std::vector<glsl::ActiveAttribute> attributes;  // glGetActiveAttrib order (generic index in location)
@@ -93,6 +95,7 @@ struct GenericArray {
 struct VertexArrayObject {
   std::array<GenericArray, kMaxVertexAttribs> generic{};
   std::shared_ptr<BufferObject> elementArrayBuffer;
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 struct ShaderState {

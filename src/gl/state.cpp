@@ -59,6 +59,8 @@ bool* capabilityFlag(GlContext& c, GLenum cap) {
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) return &s.transform.clipPlaneEnabled[cap - GL_CLIP_PLANE0];
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &s.lighting.lights[cap - GL_LIGHT0].enabled;
   if (cap == GL_TEXTURE_CUBE_MAP_SEAMLESS) return &c.textureCore.cubeMapSeamless;  // GL 3.2 (texture_core.h)
+  if (cap == GL_DEBUG_OUTPUT) return &c.debugOutput;  // GL 4.3 (debug_messages.h)
+  if (cap == GL_DEBUG_OUTPUT_SYNCHRONOUS) return &c.debugOutputSynchronous;
   return shaderCapabilityFlag(c, cap);  // GL 2.0 program enables (shader_draw.cpp)
 }
 

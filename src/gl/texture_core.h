@@ -28,6 +28,7 @@ struct SamplerObject {
   GLenum compareMode = GL_NONE;
   GLenum compareFunc = GL_LEQUAL;
   float maxAnisotropy = 1.0f;
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 struct TextureCoreParams {
