@@ -236,18 +236,34 @@ namespace {
 
 enum class Given { Float, Int, Matrix, UInt };
 
-// glUniform* (GL 2.1 section 2.15.3): `count` elements of `components` values at `location`
-// of the current program. Errors: no current program, a location of another size or type,
-// count > 1 on a non-array: INVALID_OPERATION; count < 0: INVALID_VALUE; location -1: ignored.
-template <class T>
-void uniform(GlContext& c, GLint location, GLsizei count, int components, Given given, const T* values, int columns = 1,
-             bool transpose = false) {
-  if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
+// The program glUniform* (kCurrentProgram) or glProgramUniform* (a name) sets: null after the
+// error - INVALID_OPERATION without a current program; for a name, GL 4.1 section 2.11.7's
+// INVALID_VALUE (no object) or INVALID_OPERATION (a shader, or not linked).
+constexpr GLuint kCurrentProgram = ~0u;
+ProgramObject* uniformTarget(GlContext& c, GLuint program) {
   ShaderState& s = shaderState(c);
-  if (!s.current) return setError(c, GL_INVALID_OPERATION);
+  if (program == kCurrentProgram) {
+    if (!s.current) setError(c, GL_INVALID_OPERATION);
+    return s.current.get();
+  }
+  ProgramObject* p = findProgram(c, program);
+  if (p && !p->linked) return setError(c, GL_INVALID_OPERATION), nullptr;
+  return p;
+}
+
+// glUniform* (GL 2.1 section 2.15.3) and glProgramUniform* (GL 4.1 section 2.11.7): `count`
+// elements of `components` values at `location` of `program` (kCurrentProgram: the current one).
+// Errors: no such program (uniformTarget), a location of another size or type, count > 1 on a
+// non-array: INVALID_OPERATION; count < 0: INVALID_VALUE; location -1: ignored.
+template <class T>
+void uniform(GlContext& c, GLuint program, GLint location, GLsizei count, int components, Given given, const T* values,
+             int columns = 1, bool transpose = false) {
+  if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
+  ProgramObject* target = uniformTarget(c, program);
+  if (!target) return;
   if (count < 0) return setError(c, GL_INVALID_VALUE);
   if (location == -1) return;
-  ProgramObject& p = *s.current;
+  ProgramObject& p = *target;
   if (location < -1 || size_t(location) >= p.locations.size()) return setError(c, GL_INVALID_OPERATION);
   const UniformLocation& l = p.locations[size_t(location)];
   const glsl::ActiveUniform& u = l.info;
@@ -318,6 +334,18 @@ void getUniform(GlContext& c, GLuint program, GLint location, T* params) {
   }
 }
 
+// The array forms copy the values now (section 5.4: a display list keeps the values, not the
+// pointer): `count` elements of components x columns values.
+template <class T>
+void uniformArray(GLuint program, GLint location, GLsizei count, const T* value, int components, Given given,
+                            int columns = 1, bool transpose = false) {
+  std::vector<T> v;
+  if (count > 0 && value) v.assign(value, value + size_t(count) * size_t(components * columns));
+  listable([=](GlContext& c) {
+    uniform(c, program, location, v.empty() ? std::min(count, 0) : count, components, given, v.data(), columns, transpose);
+  });
+}
+
 }  // namespace
 }  // namespace glint::gl
 
@@ -342,12 +370,19 @@ GLINT_GL_API GLint GLAPIENTRY glGetUniformLocation(GLuint program, const GLchar*
   });
 }
 
-#define GLINT_UNIFORM_SCALARS(suffix, T, given, n, ...)                                     \
-  GLINT_GL_API void GLAPIENTRY glUniform##suffix(GLint location, __VA_ARGS__) {             \
-    listable([=](GlContext& c) {                                                              \
-      const T v[] = {GLINT_UNIFORM_ARGS_##n};                                                 \
-      uniform(c, location, 1, n, given, v);                                                   \
-    });                                                                                       \
+// Each form twice: glUniform* on the current program, glProgramUniform* (GL 4.1) on a named one.
+#define GLINT_UNIFORM_SCALARS(suffix, T, given, n, ...)                                             \
+  GLINT_GL_API void GLAPIENTRY glUniform##suffix(GLint location, __VA_ARGS__) {                     \
+    listable([=](GlContext& c) {                                                                      \
+      const T v[] = {GLINT_UNIFORM_ARGS_##n};                                                         \
+      uniform(c, kCurrentProgram, location, 1, n, given, v);                                          \
+    });                                                                                               \
+  }                                                                                                   \
+  GLINT_GL_API void GLAPIENTRY glProgramUniform##suffix(GLuint program, GLint location, __VA_ARGS__) { \
+    listable([=](GlContext& c) {                                                                      \
+      const T v[] = {GLINT_UNIFORM_ARGS_##n};                                                         \
+      uniform(c, program, location, 1, n, given, v);                                                  \
+    });                                                                                               \
   }
 #define GLINT_UNIFORM_ARGS_1 v0
 #define GLINT_UNIFORM_ARGS_2 v0, v1
@@ -366,12 +401,13 @@ GLINT_UNIFORM_SCALARS(2ui, GLuint, Given::UInt, 2, GLuint v0, GLuint v1)
 GLINT_UNIFORM_SCALARS(3ui, GLuint, Given::UInt, 3, GLuint v0, GLuint v1, GLuint v2)
 GLINT_UNIFORM_SCALARS(4ui, GLuint, Given::UInt, 4, GLuint v0, GLuint v1, GLuint v2, GLuint v3)
 
-// Vector forms copy the values now (section 5.4: a display list keeps the values, not the pointer).
-#define GLINT_UNIFORM_VECTOR(suffix, T, given, n)                                              \
-  GLINT_GL_API void GLAPIENTRY glUniform##suffix(GLint location, GLsizei count, const T* value) { \
-    std::vector<T> v;                                                                          \
-    if (count > 0 && value) v.assign(value, value + size_t(count) * n);                        \
-    listable([=](GlContext& c) { uniform(c, location, v.empty() ? std::min(count, 0) : count, n, given, v.data()); }); \
+#define GLINT_UNIFORM_VECTOR(suffix, T, given, n)                                                   \
+  GLINT_GL_API void GLAPIENTRY glUniform##suffix(GLint location, GLsizei count, const T* value) {      \
+    uniformArray<T>(kCurrentProgram, location, count, value, n, given);                   \
+  }                                                                                                 \
+  GLINT_GL_API void GLAPIENTRY glProgramUniform##suffix(GLuint program, GLint location, GLsizei count, \
+                                                        const T* value) {                           \
+    uniformArray<T>(program, location, count, value, n, given);                           \
   }
 GLINT_UNIFORM_VECTOR(1fv, GLfloat, Given::Float, 1)
 GLINT_UNIFORM_VECTOR(2fv, GLfloat, Given::Float, 2)
@@ -387,14 +423,16 @@ GLINT_UNIFORM_VECTOR(3uiv, GLuint, Given::UInt, 3)
 GLINT_UNIFORM_VECTOR(4uiv, GLuint, Given::UInt, 4)
 
 // glUniformMatrix{C}x{R}fv: C columns of R rows.
-#define GLINT_UNIFORM_MATRIX(suffix, columns, rows)                                                               \
-  GLINT_GL_API void GLAPIENTRY glUniformMatrix##suffix(GLint location, GLsizei count, GLboolean transpose,        \
-                                                       const GLfloat* value) {                                   \
-    std::vector<GLfloat> v;                                                                                      \
-    if (count > 0 && value) v.assign(value, value + size_t(count) * columns * rows);                             \
-    listable([=](GlContext& c) {                                                                                 \
-      uniform(c, location, v.empty() ? std::min(count, 0) : count, rows, Given::Matrix, v.data(), columns, transpose != GL_FALSE); \
-    });                                                                                                          \
+#define GLINT_UNIFORM_MATRIX(suffix, columns, rows)                                                         \
+  GLINT_GL_API void GLAPIENTRY glUniformMatrix##suffix(GLint location, GLsizei count, GLboolean transpose,  \
+                                                       const GLfloat* value) {                             \
+    uniformArray<GLfloat>(kCurrentProgram, location, count, value, rows, Given::Matrix, columns, \
+                                    transpose != GL_FALSE);                                                \
+  }                                                                                                        \
+  GLINT_GL_API void GLAPIENTRY glProgramUniformMatrix##suffix(GLuint program, GLint location, GLsizei count, \
+                                                              GLboolean transpose, const GLfloat* value) {  \
+    uniformArray<GLfloat>(program, location, count, value, rows, Given::Matrix, columns,         \
+                                    transpose != GL_FALSE);                                                \
   }
 GLINT_UNIFORM_MATRIX(2fv, 2, 2)
 GLINT_UNIFORM_MATRIX(3fv, 3, 3)
