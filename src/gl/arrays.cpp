@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "gl/buffer_objects.h"
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/fbo_core.h"
@@ -138,15 +139,43 @@ void drawArraysNow(GlContext& c, GLenum mode, uint32_t first, uint32_t count, GL
   if ((!c.client.arrays.vertex.enabled && !genericArrayZeroEnabled(c)) || count == 0) return;
   if (count > kMaxDrawVertices) return setError(c, GL_OUT_OF_MEMORY);
   if (c.compilingList || c.feedback.renderMode != GL_RENDER) {
-    std::vector<uint32_t> elements(count);
-    for (uint32_t i = 0; i < count; ++i) elements[i] = indices ? readIndex(indexType, indices, i, indexBytes) : first + i;
-    auto batch = std::make_shared<VertexBatch>();
-    expandArrays(c, elements, *batch);
-    std::shared_ptr<const GenericBatch> generic = captureGenericArrays(c, elements);  // programs' arrays
-    auto draw = [batch, generic, mode](GlContext& cc) {
+    // The vertices are expanded now. Primitive restart and the base vertex (GL 3.1, 3.2) apply
+    // as in a direct draw: each restart index ends a primitive, so the elements fall into runs.
+    glint::IndexInput rules;
+    rules.type = indexType == GL_UNSIGNED_BYTE    ? glint::IndexType::UInt8
+                 : indexType == GL_UNSIGNED_SHORT ? glint::IndexType::UInt16
+                                                  : glint::IndexType::UInt32;
+    if (indices) applyElementRules(c, rules);
+    std::vector<std::vector<uint32_t>> runs(1);
+    for (uint32_t i = 0; i < count; ++i) {
+      if (!indices) {
+        runs.back().push_back(first + i);
+        continue;
+      }
+      const uint32_t index = readIndex(indexType, indices, i, indexBytes);
+      if (rules.primitiveRestart && index == rules.restartIndex) {
+        if (!runs.back().empty()) runs.emplace_back();
+        continue;
+      }
+      runs.back().push_back(uint32_t(int64_t(index) + rules.baseVertex));
+    }
+    struct Run {
+      std::shared_ptr<VertexBatch> batch;
+      std::shared_ptr<const GenericBatch> generic;  // programs' arrays
+    };
+    std::vector<Run> expanded;
+    for (const std::vector<uint32_t>& elements : runs) {
+      if (elements.empty()) continue;
+      auto batch = std::make_shared<VertexBatch>();
+      expandArrays(c, elements, *batch);
+      expanded.push_back({batch, captureGenericArrays(c, elements)});
+    }
+    auto draw = [expanded = std::move(expanded), mode](GlContext& cc) {
       if (!beginStateChange(cc)) return;
-      const ListGenericArrays replay(cc, generic.get());
-      drawBatch(cc, mode, *batch);
+      for (const Run& run : expanded) {
+        const ListGenericArrays replay(cc, run.generic.get());
+        drawBatch(cc, mode, *run.batch);
+      }
     };
     if (c.compilingList) {
       c.compilingList->commands.emplace_back(draw);
@@ -250,13 +279,13 @@ void pointerCommand(F&& f) {
   });
 }
 
+}  // namespace
+
 std::shared_ptr<BufferObject>* bufferBinding(GlContext& c, GLenum target) {
   if (target == GL_ARRAY_BUFFER) return &c.client.arrays.arrayBuffer;
   if (target == GL_ELEMENT_ARRAY_BUFFER) return &c.client.arrays.elementArrayBuffer;
   return extraBufferBinding(c, target);
 }
-
-}  // namespace
 
 // Sets the current attributes from element i of the enabled arrays and, with the vertex array
 // enabled, emits the vertex (glArrayElement, section 2.8).
@@ -522,30 +551,7 @@ GLINT_GL_API void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const 
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     auto* binding = bufferBinding(c, target);
     if (!binding) return setError(c, GL_INVALID_ENUM);
-    if (size < 0) return setError(c, GL_INVALID_VALUE);
-    switch (usage) {
-      case GL_STREAM_DRAW: case GL_STREAM_READ: case GL_STREAM_COPY: case GL_STATIC_DRAW: case GL_STATIC_READ:
-      case GL_STATIC_COPY: case GL_DYNAMIC_DRAW: case GL_DYNAMIC_READ: case GL_DYNAMIC_COPY: break;
-      default: return setError(c, GL_INVALID_ENUM);
-    }
-    if (!*binding) return setError(c, GL_INVALID_OPERATION);
-    // glint's limit on one buffer object: larger stores are refused as out of memory up front
-    // (with overcommit a huge allocation may "succeed" and fail only when touched).
-    constexpr GLsizeiptr kMaxBufferBytes = GLsizeiptr(1) << 31;
-    if (size > kMaxBufferBytes) return setError(c, GL_OUT_OF_MEMORY);
-    flushRendering(c);
-    BufferObject& b = **binding;
-    try {
-      b.data.assign(size_t(size), 0);
-    } catch (const std::bad_alloc&) {
-      return setError(c, GL_OUT_OF_MEMORY);
-    }
-    if (data && size > 0) std::memcpy(b.data.data(), data, size_t(size));  // size 0: no store to copy into
-    b.usage = usage;
-    b.mapped = false;
-    b.mapPointer = nullptr;
-    b.mapOffset = b.mapLength = 0;
-    b.mapAccessFlags = 0;
+    bufferData(c, binding->get(), size, data, usage);
   });
 }
 GLINT_GL_API void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const GLvoid* data) {
@@ -553,14 +559,7 @@ GLINT_GL_API void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLs
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     auto* binding = bufferBinding(c, target);
     if (!binding) return setError(c, GL_INVALID_ENUM);
-    if (!*binding) return setError(c, GL_INVALID_OPERATION);
-    BufferObject& b = **binding;
-    if (offset < 0 || size < 0 || size_t(offset + size) > b.data.size()) return setError(c, GL_INVALID_VALUE);
-    // Writing into the mapped range is INVALID_OPERATION; Mesa lets writes beside a
-    // glMapBufferRange range through.
-    if (b.mapped && offset < b.mapOffset + b.mapLength && b.mapOffset < offset + size) return setError(c, GL_INVALID_OPERATION);
-    flushRendering(c);
-    if (size) std::memcpy(b.data.data() + offset, data, size_t(size));
+    bufferSubData(c, binding->get(), offset, size, data);
   });
 }
 GLINT_GL_API void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, GLvoid* data) {
@@ -568,29 +567,15 @@ GLINT_GL_API void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, 
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     auto* binding = bufferBinding(c, target);
     if (!binding) return setError(c, GL_INVALID_ENUM);
-    if (!*binding) return setError(c, GL_INVALID_OPERATION);
-    BufferObject& b = **binding;
-    if (offset < 0 || size < 0 || size_t(offset + size) > b.data.size()) return setError(c, GL_INVALID_VALUE);
-    if (b.mapped) return setError(c, GL_INVALID_OPERATION);
-    if (size) std::memcpy(data, b.data.data() + offset, size_t(size));
+    getBufferSubData(c, binding->get(), offset, size, data);
   });
 }
 GLINT_GL_API GLvoid* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {
   return immediateReturn<GLvoid*>(nullptr, [&](GlContext& c) -> GLvoid* {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION), nullptr;
     auto* binding = bufferBinding(c, target);
-    if (!binding || (access != GL_READ_ONLY && access != GL_WRITE_ONLY && access != GL_READ_WRITE))
-      return setError(c, GL_INVALID_ENUM), nullptr;
-    if (!*binding || (*binding)->mapped) return setError(c, GL_INVALID_OPERATION), nullptr;
-    flushRendering(c);
-    BufferObject& b = **binding;
-    b.mapped = true;
-    b.access = access;
-    b.mapPointer = b.data.data();
-    b.mapOffset = 0;
-    b.mapLength = int64_t(b.data.size());
-    b.mapAccessFlags = access == GL_READ_ONLY ? GL_MAP_READ_BIT : access == GL_WRITE_ONLY ? GL_MAP_WRITE_BIT : GL_MAP_READ_BIT | GL_MAP_WRITE_BIT;
-    return b.mapPointer;
+    if (!binding) return setError(c, GL_INVALID_ENUM), nullptr;
+    return mapBuffer(c, binding->get(), access);
   });
 }
 GLINT_GL_API GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
@@ -598,12 +583,7 @@ GLINT_GL_API GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION), GL_FALSE;
     auto* binding = bufferBinding(c, target);
     if (!binding) return setError(c, GL_INVALID_ENUM), GL_FALSE;
-    if (!*binding || !(*binding)->mapped) return setError(c, GL_INVALID_OPERATION), GL_FALSE;
-    (*binding)->mapped = false;
-    (*binding)->mapPointer = nullptr;
-    (*binding)->mapOffset = (*binding)->mapLength = 0;
-    (*binding)->mapAccessFlags = 0;
-    return GL_TRUE;
+    return unmapBuffer(c, binding->get());
   });
 }
 GLINT_GL_API void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
@@ -611,18 +591,7 @@ GLINT_GL_API void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname,
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     auto* binding = bufferBinding(c, target);
     if (!binding) return setError(c, GL_INVALID_ENUM);
-    if (!*binding) return setError(c, GL_INVALID_OPERATION);
-    BufferObject& b = **binding;
-    switch (pname) {
-      case GL_BUFFER_SIZE: *params = GLint(b.data.size()); break;
-      case GL_BUFFER_USAGE: *params = GLint(b.usage); break;
-      case GL_BUFFER_ACCESS: *params = GLint(b.access); break;
-      case GL_BUFFER_MAPPED: *params = b.mapped ? 1 : 0; break;
-      case GL_BUFFER_MAP_OFFSET: *params = GLint(b.mapOffset); break;
-      case GL_BUFFER_MAP_LENGTH: *params = GLint(b.mapLength); break;
-      case GL_BUFFER_ACCESS_FLAGS: *params = GLint(b.mapAccessFlags); break;
-      default: setError(c, GL_INVALID_ENUM);
-    }
+    if (int64_t value = 0; bufferParameter(c, binding->get(), pname, &value)) *params = GLint(value);
   });
 }
 GLINT_GL_API void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, GLvoid** params) {

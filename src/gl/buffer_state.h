@@ -106,7 +106,7 @@ bool packedVertexType(GLenum type);
 Vec4 unpackVertex2101010(uint32_t word, bool isSigned, bool normalized, bool clampRule);
 // shader_draw.cpp: a packed generic array as a float stream (converted for the draw and kept in
 // the frame); client-memory arrays (no extent known) read as the constant (0, 0, 0, 1).
-glint::VertexAttribute packedVertexStream(GlContext& c, const GenericArray& a);
+glint::VertexAttribute packedVertexStream(GlContext& c, const GenericArray& a, uint32_t elementEnd);
 // glGetInteger64v's 64-bit-only pnames: GL_MAX_SERVER_WAIT_TIMEOUT, GL_TIMESTAMP (nanoseconds
 // of std::chrono::steady_clock, the clock timer queries use).
 int64_t queryInteger64State(GlContext& c, GLenum pname);

@@ -48,7 +48,7 @@ void clearBuffer(GlContext& c, ClearForm form, GLenum buffer, GLint drawBuffer, 
     return;
   }
   r.depth = (depthBuffer || depthStencil) && s.depth.writeMask && fb->depth();
-  r.depthValue = std::clamp(depth, 0.0f, 1.0f);
+  r.depthValue = depth > 0.0f ? std::min(depth, 1.0f) : 0.0f;  // NaN clears to 0 (std::clamp would pass it on)
   r.stencil = (stencilBuffer || depthStencil) && fb->stencil();
   r.stencilValue = uint8_t(stencil & 0xff);
   r.stencilWriteMask = uint8_t(s.stencil.face[0].writeMask & 0xff);

@@ -107,6 +107,10 @@ struct BufferObject {
   // maps everything with the bits its access names).
   int64_t mapOffset = 0, mapLength = 0;
   GLbitfield mapAccessFlags = 0;
+  // glBufferStorage (GL 4.4 section 6.2): immutable, with these flags; glBufferData sets the
+  // flags of a mutable store (buffer_objects.cpp).
+  bool immutable = false;
+  GLbitfield storageFlags = 0;
   std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 

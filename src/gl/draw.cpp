@@ -659,7 +659,9 @@ void drawAttributes(GlContext& c, GLenum mode, std::span<const glint::VertexAttr
   call.program = program;
   call.state = state;
   call.target = target;
-  c.device->draw(call);
+  // glDraw*Instanced (GL 3.1) without a program: each instance is the same geometry.
+  const int instances = c.bufferPrivate ? bufferState(c).draw.instances : 1;
+  for (int i = 0; i < instances; ++i) c.device->draw(call);
 }
 
 namespace {

@@ -11,6 +11,7 @@
 // GlContext (context.h); called by GL programs and by draw.cpp (framebufferObjectTarget).
 #include <algorithm>
 #include <cstring>
+#include <new>
 
 #include "gl/draw.h"
 #include "gl/shader_state.h"
@@ -638,6 +639,13 @@ GLenum baseRenderbufferFormat(GLenum internalFormat) {
   }
 }
 
+// The bound renderbuffer; null when none is bound or another context of the share group deleted it.
+RenderbufferObject* boundRenderbufferObject(GlContext& c) {
+  if (c.boundRenderbuffer == 0) return nullptr;
+  auto it = c.shared->renderbuffers.find(c.boundRenderbuffer);
+  return it == c.shared->renderbuffers.end() ? nullptr : it->second.get();
+}
+
 void renderbufferStorage(GlContext& c, GLenum target, GLsizei samples, GLenum internalFormat, GLsizei width,
                          GLsizei height, bool ext) {
   if (!beginStateChange(c)) return;
@@ -649,8 +657,20 @@ void renderbufferStorage(GlContext& c, GLenum target, GLsizei samples, GLenum in
   if (width < 0 || height < 0 || width > kMaxRenderbufferSize || height > kMaxRenderbufferSize)
     return setError(c, GL_INVALID_VALUE);
   if (samples < 0 || samples > kMaxSamples) return setError(c, GL_INVALID_VALUE);
+  RenderbufferObject* bound = boundRenderbufferObject(c);
+  if (!bound) return setError(c, GL_INVALID_OPERATION);
+  // The storage first: when it cannot be had, OUT_OF_MEMORY and the renderbuffer is unchanged.
+  std::unique_ptr<glint::Image> image, stencilImage;
+  try {
+    image = std::make_unique<glint::Image>(rf.format, width, height);
+    if (rf.packedStencil) stencilImage = std::make_unique<glint::Image>(glint::Format::Stencil8, width, height);
+  } catch (const std::bad_alloc&) {
+    return setError(c, GL_OUT_OF_MEMORY);
+  }
+  std::memset(image->data(), 0, image->sizeBytes());
+  if (stencilImage) std::memset(stencilImage->data(), 0, stencilImage->sizeBytes());
   flushRendering(c);
-  RenderbufferObject& r = *c.shared->renderbuffers[c.boundRenderbuffer];
+  RenderbufferObject& r = *bound;
   r.internalFormat = internalFormat;
   r.width = width;
   r.height = height;
@@ -658,20 +678,16 @@ void renderbufferStorage(GlContext& c, GLenum target, GLsizei samples, GLenum in
   // sample at the pixel centre, reporting the count asked for (1-4 become 4, as llvmpipe).
   r.samples = samples > 0 ? kMaxSamples : 0;
   r.renderable = rf.renderable;
-  r.image = std::make_unique<glint::Image>(rf.format, width, height);
-  std::memset(r.image->data(), 0, r.image->sizeBytes());
-  r.stencilImage.reset();
-  if (rf.packedStencil) {
-    r.stencilImage = std::make_unique<glint::Image>(glint::Format::Stencil8, width, height);
-    std::memset(r.stencilImage->data(), 0, r.stencilImage->sizeBytes());
-  }
+  r.image = std::move(image);
+  r.stencilImage = std::move(stencilImage);
 }
 
 void getRenderbufferParameter(GlContext& c, GLenum target, GLenum pname, GLint* params) {
   if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
   if (target != GL_RENDERBUFFER) return setError(c, GL_INVALID_ENUM);
-  if (c.boundRenderbuffer == 0) return setError(c, GL_INVALID_OPERATION);
-  RenderbufferObject& r = *c.shared->renderbuffers[c.boundRenderbuffer];
+  const RenderbufferObject* bound = boundRenderbufferObject(c);
+  if (!bound) return setError(c, GL_INVALID_OPERATION);
+  const RenderbufferObject& r = *bound;
   ImageDescription d;
   if (r.image) d = describe(r.image->format(), baseRenderbufferFormat(r.internalFormat));
   if (r.stencilImage) d.stencil = 8;
@@ -817,20 +833,3 @@ GLINT_GL_API void GLAPIENTRY glGetRenderbufferParameteriv(GLenum target, GLenum 
   immediate([&](GlContext& c) { getRenderbufferParameter(c, target, pname, params); });
 }
 
-GLINT_GL_API void GLAPIENTRY glGenerateMipmapEXT(GLenum target) {
-  immediate([&](GlContext& c) {
-    if (!beginStateChange(c)) return;
-    if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_3D && target != GL_TEXTURE_CUBE_MAP)
-      return setError(c, GL_INVALID_ENUM);
-    flushRendering(c);
-    TextureObject* t = boundTexture(c, target);
-    if (t->texture.levelCount() == 0) return;
-    t->texture.generateMipmaps(t->sampler.baseLevel);
-    for (int f = 0; f < t->texture.faceCount(); ++f)
-      for (int l = 0; l < t->texture.levelCount() && l < kMaxTextureLevels; ++l) {
-        const glint::Image& img = t->texture.level(l, f);
-        t->levels[f][l] = {t->levels[f][t->sampler.baseLevel].internalFormat, img.width(), img.height(), img.depth(), 0, false};
-      }
-    t->texture.touch();
-  });
-}

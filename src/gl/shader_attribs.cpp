@@ -7,6 +7,7 @@
 
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
+#include "gl/fbo_core.h"
 #include "gl/shader_state.h"
 
 namespace glint::gl {
@@ -101,8 +102,13 @@ Vec4 readGenericElement(const GenericArray& a, uint32_t i) {
   const size_t stride = a.stride ? size_t(a.stride) : bytes;
   const uint8_t* p = nullptr;
   if (a.buffer) {
-    const size_t offset = reinterpret_cast<uintptr_t>(a.pointer) + size_t(i) * stride;
-    if (offset + bytes > a.buffer->data.size()) return Vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    // The offset is the application's: compute it without wrapping around.
+    size_t offset = 0;
+    const size_t size = a.buffer->data.size();
+    if (__builtin_mul_overflow(size_t(i), stride, &offset) ||
+        __builtin_add_overflow(offset, size_t(reinterpret_cast<uintptr_t>(a.pointer)), &offset) || offset > size ||
+        bytes > size - offset)
+      return Vec4(0.0f, 0.0f, 0.0f, 1.0f);
     p = a.buffer->data.data() + offset;
   } else {
     if (!a.pointer) return Vec4(0.0f, 0.0f, 0.0f, 1.0f);
@@ -232,11 +238,21 @@ GLINT_ATTRIB_V(4Nubv, GLubyte, 4, true)
 GLINT_ATTRIB_V(4Nusv, GLushort, 4, true)
 GLINT_ATTRIB_V(4Nuiv, GLuint, 4, true)
 
+namespace glint::gl {
+GLenum vertexPointerSourceError(GlContext& c, const void* pointer) {
+  const ShaderState& s = shaderState(c);
+  if (s.boundVertexArray == 0 && coreProfile(c)) return GL_INVALID_OPERATION;
+  if (s.boundVertexArray != 0 && pointer && !c.client.arrays.arrayBuffer) return GL_INVALID_OPERATION;
+  return GL_NO_ERROR;
+}
+}  // namespace glint::gl
+
 GLINT_GL_API void GLAPIENTRY glVertexAttribPointer(GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
                                                    const GLvoid* pointer) {
   immediate([&](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (index >= GLuint(kMaxVertexAttribs)) return setError(c, GL_INVALID_VALUE);
+    if (GLenum e = vertexPointerSourceError(c, pointer)) return setError(c, e);
     if (size < 1 || size > 4 || stride < 0) return setError(c, GL_INVALID_VALUE);
     if (!validType(type) && !packedVertexType(type)) return setError(c, GL_INVALID_ENUM);
     // GL 3.3 section 2.8: the packed 2_10_10_10 types hold exactly four components.

@@ -38,8 +38,26 @@ int typeBytes(GLenum type) {
 // Client memory has no known extent; the draw reads exactly the elements it names.
 constexpr size_t kUnboundedClientBytes = size_t(1) << 62;
 
-VertexAttribute genericStream(GlContext& c, const GenericArray& a) {
-  if (packedVertexType(a.type)) return packedVertexStream(c, a);  // vertex_packed.cpp
+// One past the last element a draw of [first, first + count) or of `indices` reads.
+uint32_t drawElementEnd(uint32_t first, uint32_t count, const IndexInput* indices) {
+  if (!indices) return uint32_t(std::min<uint64_t>(uint64_t(first) + count, UINT32_MAX));
+  const size_t size = indices->type == IndexType::UInt8 ? 1 : indices->type == IndexType::UInt16 ? 2 : 4;
+  const size_t n = std::min<size_t>(count, indices->sizeBytes / size);
+  int64_t end = 0;
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t index = 0;
+    std::memcpy(&index, static_cast<const uint8_t*>(indices->data) + i * size, size);
+    if (indices->primitiveRestart && index == indices->restartIndex) continue;
+    end = std::max(end, int64_t(index) + indices->baseVertex + 1);
+  }
+  if (n < count) end = std::max<int64_t>(end, int64_t(indices->baseVertex) + 1);  // indices past the end read as 0
+  return uint32_t(std::clamp<int64_t>(end, 0, UINT32_MAX));
+}
+
+// The stream of generic array `a` for a draw of [first, first + count) or of `indices` (packed
+// arrays are converted up to the last element the draw reads).
+VertexAttribute genericStream(GlContext& c, const GenericArray& a, uint32_t first, uint32_t count, const IndexInput* indices) {
+  if (packedVertexType(a.type)) return packedVertexStream(c, a, drawElementEnd(first, count, indices));  // vertex_packed.cpp
   VertexAttribute va;
   va.type = componentTypeOf(a.type);
   va.components = a.size;
@@ -167,7 +185,7 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
     if (src.ffSlot >= 0) {
       if (size_t(src.ffSlot) < attributes.size()) va = attributes[size_t(src.ffSlot)];
       // gl_Vertex reads generic array 0 when that is enabled instead (they alias, section 2.7).
-      if (src.ffSlot == kAttribPosition && s->arrayDraw && s->generic[0].enabled) va = genericStream(c, s->generic[0]);
+      if (src.ffSlot == kAttribPosition && s->arrayDraw && s->generic[0].enabled) va = genericStream(c, s->generic[0], first, count, indices);
       if (src.ffSlot == kAttribPosition && s->listGeneric && !s->listGeneric->values[0].empty())
         va = vec4Stream(s->listGeneric->values[0], uint32_t(s->listGeneric->values[0].size()));
     } else if (src.generic >= 0 && src.generic < kMaxVertexAttribs) {
@@ -175,7 +193,7 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
       const std::vector<Vec4>& recorded = s->batchGeneric[size_t(g)];
       const std::vector<Vec4>* listed = s->listGeneric ? &s->listGeneric->values[size_t(g)] : nullptr;
       if (listed && !listed->empty()) va = vec4Stream(*listed, uint32_t(listed->size()));
-      else if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(c, s->generic[size_t(g)]);
+      else if (s->arrayDraw && s->generic[size_t(g)].enabled) va = genericStream(c, s->generic[size_t(g)], first, count, indices);
       else if (g == 0 && !attributes.empty()) va = attributes[kAttribPosition];
       else if (fromBatch && recorded.size() >= c.batch.count) va = vec4Stream(recorded, c.batch.count);
       else va = constantStream(s->genericCurrent[size_t(g)]);

@@ -156,6 +156,11 @@ void updateBuiltinUniforms(GlContext& c, ProgramObject& p);
 // "gl_TextureMatrix[2]"): how to compute it; false for a name this drop-in does not feed.
 bool builtinUniform(const std::string& name, ProgramObject::BuiltinUniform* out);
 
+// glVertexAttribPointer / glVertexAttribIPointer (GL 3.1 core section 2.8, as Mesa): a core
+// context needs a vertex array object bound, and with one bound a non-null pointer needs an
+// array buffer: INVALID_OPERATION, else GL_NO_ERROR. shader_attribs.cpp.
+GLenum vertexPointerSourceError(GlContext& c, const void* pointer);
+
 // osmesa.cpp: the context was created as a core profile of GL major.minor.
 void markCoreProfile(GlContext& c, int major, int minor);
 // get.cpp's glGetString(GL_VERSION) / (GL_SHADING_LANGUAGE_VERSION).

@@ -376,7 +376,7 @@ GLINT_GL_API void GLAPIENTRY glClearIndex(GLfloat index) {
 GLINT_GL_API void GLAPIENTRY glClearDepth(GLclampd depth) {
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;
-    c.s.depth.clear = std::clamp(depth, 0.0, 1.0);
+    c.s.depth.clear = depth > 0.0 ? std::min(depth, 1.0) : 0.0;  // NaN: 0 (std::clamp would keep it)
   });
 }
 GLINT_GL_API void GLAPIENTRY glClearStencil(GLint s) {

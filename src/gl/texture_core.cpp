@@ -256,7 +256,9 @@ GLINT_GL_API void GLAPIENTRY glGenerateMipmap(GLenum target) {
       return setError(c, GL_INVALID_ENUM);
     TextureObject* t = boundTexture(c, target);
     const int base = t->sampler.baseLevel;
-    if (base >= t->texture.levelCount() || base >= kMaxTextureLevels || t->texture.level(base, 0).empty()) return;
+    // GL 4.5 section 8.14.4 (and Mesa): no base level image is INVALID_OPERATION.
+    if (base >= t->texture.levelCount() || base >= kMaxTextureLevels || t->texture.level(base, 0).empty())
+      return setError(c, GL_INVALID_OPERATION);
     if (target == GL_TEXTURE_CUBE_MAP) {
       const glint::Image& first = t->texture.level(base, 0);
       for (int f = 1; f < 6; ++f) {
@@ -277,6 +279,8 @@ GLINT_GL_API void GLAPIENTRY glGenerateMipmap(GLenum target) {
     t->texture.touch();
   });
 }
+// EXT_framebuffer_object's glGenerateMipmapEXT is the same command.
+GLINT_GL_ALIAS(glGenerateMipmapEXT, glGenerateMipmap);
 
 // GL 4.2 immutable storage (ARB_texture_storage): every level of a sized internal format at once,
 // zero-filled, after which glTexImage* of the texture is INVALID_OPERATION.

@@ -96,6 +96,8 @@ using namespace glint::gl;
 
 GLINT_GL_API void GLAPIENTRY glDrawArraysInstanced(GLenum mode, GLint first, GLsizei count, GLsizei instanceCount) {
   immediate([&](GlContext& c) {
+    // Not compiled into display lists: an error while compiling, as in Mesa.
+    if (c.compilingList) return setError(c, GL_INVALID_OPERATION);
     if (instanceCount < 0) {
       if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
       if (!validDrawMode(mode)) return setError(c, GL_INVALID_ENUM);
@@ -111,6 +113,8 @@ GLINT_GL_ALIAS(glDrawArraysInstancedEXT, glDrawArraysInstanced);
 GLINT_GL_API void GLAPIENTRY glDrawElementsInstancedBaseVertex(GLenum mode, GLsizei count, GLenum type, const void* indices,
                                                                GLsizei instanceCount, GLint baseVertex) {
   immediate([&](GlContext& c) {
+    // Not compiled into display lists: an error while compiling, as in Mesa.
+    if (c.compilingList) return setError(c, GL_INVALID_OPERATION);
     if (instanceCount < 0) {
       if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
       if (!validDrawMode(mode)) return setError(c, GL_INVALID_ENUM);

@@ -4,6 +4,7 @@
 // stage converts back to its ivec / uvec inputs (exact for magnitudes below 2^24, the float
 // streams' mantissa). The current integer values are kept beside the float ones so queries
 // return them bit for bit.
+#include <bit>
 #include <cstring>
 
 #include "gl/buffer_state.h"
@@ -59,7 +60,8 @@ void getAttribI(GLuint index, GLenum pname, T* params) {
   for (int k = 0; k < 4 && integers; ++k)
     integers = current[k] == (std::is_same_v<T, GLuint> ? float(d.currentIntegers[index][size_t(k)])
                                                         : float(int32_t(d.currentIntegers[index][size_t(k)])));
-  for (int k = 0; k < 4; ++k) params[k] = integers ? T(d.currentIntegers[index][size_t(k)]) : T(current[k]);
+  // Float values read back as their bits (as Mesa; converting a NaN or 1e30 to int is undefined).
+  for (int k = 0; k < 4; ++k) params[k] = integers ? T(d.currentIntegers[index][size_t(k)]) : std::bit_cast<T>(current[k]);
 }
 
 }  // namespace
@@ -71,6 +73,7 @@ GLINT_GL_API void GLAPIENTRY glVertexAttribIPointer(GLuint index, GLint size, GL
   immediate([&](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (index >= GLuint(kMaxVertexAttribs)) return setError(c, GL_INVALID_VALUE);
+    if (GLenum e = vertexPointerSourceError(c, pointer)) return setError(c, e);
     if (size < 1 || size > 4 || stride < 0) return setError(c, GL_INVALID_VALUE);
     if (!integerType(type)) return setError(c, GL_INVALID_ENUM);
     glVertexAttribPointer(index, size, type, GL_FALSE, stride, pointer);

@@ -33,13 +33,14 @@ Vec4 unpackVertex2101010(uint32_t word, bool isSigned, bool normalized, bool cla
   return Vec4(out[0], out[1], out[2], out[3]);
 }
 
-glint::VertexAttribute packedVertexStream(GlContext& c, const GenericArray& a) {
+glint::VertexAttribute packedVertexStream(GlContext& c, const GenericArray& a, uint32_t elementEnd) {
   glint::VertexAttribute va;
   if (!a.buffer) return va;
   const size_t offset = reinterpret_cast<uintptr_t>(a.pointer);
   const size_t stride = a.stride ? size_t(a.stride) : 4;
   const size_t bytes = a.buffer->data.size();
-  const size_t count = offset + 4 <= bytes ? (bytes - offset - 4) / stride + 1 : 0;
+  // The elements in the buffer, and of those only the ones the draw names.
+  const size_t count = std::min<size_t>(offset <= bytes && bytes - offset >= 4 ? (bytes - offset - 4) / stride + 1 : 0, elementEnd);
   auto values = std::make_shared<std::vector<Vec4>>(count);
   for (size_t i = 0; i < count; ++i) (*values)[i] = readGenericElement(a, uint32_t(i));
   c.frame.keepAlive.push_back(values);

@@ -117,6 +117,39 @@ void probeHugeCounts() {
   glDeleteBuffers(1, &ibo);
 }
 
+// Offsets and sizes whose sum wraps around a 64-bit integer (INT64_MAX + 16): every buffer command
+// refuses them with INVALID_VALUE and touches no memory. (Mesa 22 crashes on glBufferSubData's.)
+void probeWrappingBufferRanges() {
+  GLuint buffers[2] = {0, 0};
+  glGenBuffers(2, buffers);
+  glBindBuffer(GL_COPY_READ_BUFFER, buffers[0]);
+  glBindBuffer(GL_COPY_WRITE_BUFFER, buffers[1]);
+  unsigned char bytes[64] = {0};
+  glBufferData(GL_COPY_READ_BUFFER, 64, bytes, GL_DYNAMIC_DRAW);
+  glBufferData(GL_COPY_WRITE_BUFFER, 64, bytes, GL_DYNAMIC_DRAW);
+  expectError("glBufferData(64 bytes)", GL_NO_ERROR);
+  const GLintptr huge = std::numeric_limits<GLintptr>::max();
+  glBufferSubData(GL_COPY_READ_BUFFER, huge, 16, bytes);
+  expectError("glBufferSubData at INT64_MAX", GL_INVALID_VALUE);
+  glBufferSubData(GL_COPY_READ_BUFFER, 16, huge, bytes);
+  expectError("glBufferSubData of INT64_MAX bytes", GL_INVALID_VALUE);
+  glGetBufferSubData(GL_COPY_READ_BUFFER, huge, 16, bytes);
+  expectError("glGetBufferSubData at INT64_MAX", GL_INVALID_VALUE);
+  glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, huge, 0, 16);
+  expectError("glCopyBufferSubData from INT64_MAX", GL_INVALID_VALUE);
+  glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, huge, 16);
+  expectError("glCopyBufferSubData to INT64_MAX", GL_INVALID_VALUE);
+  const bool mapped = glMapBufferRange(GL_COPY_READ_BUFFER, huge, 16, GL_MAP_READ_BIT) != nullptr;
+  expectError("glMapBufferRange at INT64_MAX", GL_INVALID_VALUE);
+  check(!mapped, "glMapBufferRange at INT64_MAX", "returned a pointer");
+  glMapBufferRange(GL_COPY_READ_BUFFER, 0, 64, GL_MAP_WRITE_BIT | GL_MAP_FLUSH_EXPLICIT_BIT);
+  glFlushMappedBufferRange(GL_COPY_READ_BUFFER, 16, huge);
+  expectError("glFlushMappedBufferRange of INT64_MAX bytes", GL_INVALID_VALUE);
+  glUnmapBuffer(GL_COPY_READ_BUFFER);
+  glDeleteBuffers(2, buffers);
+  expectError("after the wrapping ranges", GL_NO_ERROR);
+}
+
 void probeIndicesPastTheEnd() {
   // Vertex 0 is off-screen-free: a full-screen triangle (0, 1, 2) and vertex 0 at the centre
   // would be invisible; indices read past the end become 0 and make degenerate triangles.
@@ -365,6 +398,7 @@ int main() {
   }
   probeHugeCounts();
   probeIndicesPastTheEnd();
+  probeWrappingBufferRanges();
   probeAbsurdTextures();
   probeHugeLinesAndPoints();
   probeViewportsAndScissors();
