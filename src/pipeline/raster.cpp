@@ -284,6 +284,24 @@ inline Mask edgeCovers(int64_t base, Int offset) {
   return simd::greaterEqual(offset, Int(int32_t(threshold)));
 }
 
+// varyings[v] = col[v] + row[v] for v < n (times w when kPerspective), with the count a
+// compile-time constant for the common shapes so the loop unrolls into one load, add and store
+// per varying (the fixed-function colour alone: 4; colour and one texture unit: 8).
+template <bool kPerspective, int kCount>
+inline void interpolateFixed(Float* varyings, const Float* col, const Float* row, Float w) {
+  for (int v = 0; v < kCount; ++v) varyings[v] = kPerspective ? (col[v] + row[v]) * w : col[v] + row[v];
+}
+template <bool kPerspective>
+inline void interpolate(Float* varyings, const Float* col, const Float* row, Float w, int count) {
+  switch (count) {
+    case 4: return interpolateFixed<kPerspective, 4>(varyings, col, row, w);
+    case 8: return interpolateFixed<kPerspective, 8>(varyings, col, row, w);
+    case 12: return interpolateFixed<kPerspective, 12>(varyings, col, row, w);
+    default:
+      for (int v = 0; v < count; ++v) varyings[v] = kPerspective ? (col[v] + row[v]) * w : col[v] + row[v];
+  }
+}
+
 int laneCount(const Mask* masks, int count) {
   int n = 0;
   for (int i = 0; i < count; ++i) n += std::popcount(simd::laneBits(masks[i]));
@@ -327,8 +345,10 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
   for (int i = 0; i < varyingCount; ++i) planes[2 + i] = &prim.varyings[i];
 
   Mask columnInside[kMaxTileColumns];
+  Float columnFragX[kMaxTileColumns];  // gl_FragCoord.x of the column's lanes
   for (int c = 0; c < columnCount; ++c) {
     const int bx = bx0 + c * kBlockWidth;
+    columnFragX[c] = Float(float(bx) + 0.5f) + laneXf();
     const Float fx = Float(float(bx - prim.refX)) + laneXf();
     for (int p = 0; p < planeCount; ++p) scratch.columnTerms[c][p] = planes[p]->c0 + planes[p]->dx * fx;
     const Int px = Int(bx) + laneXi();
@@ -372,7 +392,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
     const bool interiorRow = by + kBlockHeight <= draw.framebufferHeight;
     int64_t base[3];
     for (int e = 0; e < 3; ++e) base[e] = prim.edgeC[e] + prim.edgeStepX[e] * bx0 + prim.edgeStepY[e] * by;
-    int count = 0;
+    int count = 0, lanes = 0;
     for (int c = 0; c < columnCount; ++c, base[0] += blockStepX[0], base[1] += blockStepX[1], base[2] += blockStepX[2]) {
       if (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0) {
         // Wholly outside an edge. Edge values change by blockStepX per column, so an edge that
@@ -412,10 +432,11 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       block.interior = interiorRow && bx + kBlockWidth <= draw.framebufferWidth;
       masks[count] = mask;
       columns[count] = c;
+      lanes += std::popcount(simd::laneBits(mask));
       ++count;
     }
     if (count == 0) continue;
-    counters.fragmentsRasterized += laneCount(masks, count);
+    counters.fragmentsRasterized += lanes;
 
     const Float fy = Float(float(by - prim.refY)) + laneYf();
     for (int p = 0; p < planeCount; ++p) rowTerms[p] = planes[p]->dy * fy;
@@ -434,6 +455,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       }
       count = kept;
       if (count == 0) continue;
+      lanes = laneCount(masks, count);
     }
 
     // Interpolation and shading.
@@ -444,9 +466,9 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       const Float w = perspective ? Float(1.0f) / invW : Float(1.0f);
       Float* varyings = scratch.varyings[i];
       if (!perspective) {
-        for (int v = 0; v < varyingCount; ++v) varyings[v] = col[2 + v] + rowTerms[2 + v];
+        interpolate<false>(varyings, col + 2, rowTerms + 2, w, varyingCount);
       } else if (allSmooth) {
-        for (int v = 0; v < varyingCount; ++v) varyings[v] = (col[2 + v] + rowTerms[2 + v]) * w;
+        interpolate<true>(varyings, col + 2, rowTerms + 2, w, varyingCount);
       } else {
         for (int v = 0; v < varyingCount; ++v) {
           const Float value = col[2 + v] + rowTerms[2 + v];
@@ -454,7 +476,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
         }
       }
       FragmentInput& in = scratch.inputs[i];
-      in.fragCoord = Vec4v(Float(float(blocks[i].bx) + 0.5f) + laneXf(), fragY, z[i], invW);
+      in.fragCoord = Vec4v(columnFragX[columns[i]], fragY, z[i], invW);
       in.coverage = masks[i];
       FragmentOutput& out = scratch.outputs[i];
       out.discarded = Mask::none();
@@ -463,11 +485,12 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
     }
     const FragmentShader& shader = *program.fragment;
     shader.runBlocks(scratch.inputs, scratch.outputs, count);
-    counters.fragmentsShaded += laneCount(masks, count);
+    counters.fragmentsShaded += lanes;
 
     // Discard, alpha test, late depth/stencil, colour writes.
     const FragmentOutput* outputs = scratch.outputs;
     if (program.mayDiscard || alphaTestOn || (!early && ops.depthStencil)) {
+      lanes = -1;
       // Late tests need the outputs beside their blocks: test in place, without compaction.
       for (int i = 0; i < count; ++i) {
         masks[i] &= ~outputs[i].discarded;
@@ -480,7 +503,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       }
     }
     ops.writeColors(draw, blocks, outputs, masks, count);
-    counters.pixelsWritten += laneCount(masks, count);
+    counters.pixelsWritten += lanes >= 0 ? lanes : laneCount(masks, count);
   }
 }
 
