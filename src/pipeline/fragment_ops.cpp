@@ -281,10 +281,23 @@ Vec4v unpackRgba8(Int p) {
 }
 
 Int packRgba8(const Vec4v& c) {
-  // c in [0, 1]: round to nearest, ties to even, as Mesa's float -> unorm8 conversions.
+  // c in [0, 1] (or at most a few ulp above 1, see writeSingleRgba8): round to nearest, ties to
+  // even, as Mesa's float -> unorm8 conversions.
+#if !defined(GLINT_SIMD_SCALAR) && defined(__AVX2__)
+  // cvtps2dq rounds in the current mode, nearest-even, as roundToIntSmallNonNegative's addition
+  // does, so the channel values are the same. Narrowing with unsigned saturation keeps 0..255 as
+  // they are; the byte shuffle turns [r0-3 g0-3 b0-3 a0-3] of each 128-bit half into four pixels.
+  const __m256i r = _mm256_cvtps_epi32(__m256((c.x * 255.0f).v)), g = _mm256_cvtps_epi32(__m256((c.y * 255.0f).v));
+  const __m256i b = _mm256_cvtps_epi32(__m256((c.z * 255.0f).v)), a = _mm256_cvtps_epi32(__m256((c.w * 255.0f).v));
+  const __m256i bytes = _mm256_packus_epi16(_mm256_packus_epi32(r, g), _mm256_packus_epi32(b, a));
+  const __m256i transpose = _mm256_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15, 0, 4, 8, 12, 1, 5, 9,
+                                             13, 2, 6, 10, 14, 3, 7, 11, 15);
+  return Int(simd::IntLanes(_mm256_shuffle_epi8(bytes, transpose)));
+#else
   Int r = simd::roundToIntSmallNonNegative(c.x * 255.0f), g = simd::roundToIntSmallNonNegative(c.y * 255.0f);
   Int b = simd::roundToIntSmallNonNegative(c.z * 255.0f), a = simd::roundToIntSmallNonNegative(c.w * 255.0f);
   return r | (g << 8) | (b << 16) | (a << 24);
+#endif
 }
 
 void writeRgba8(const BlendState& bs, Image& image, const PixelBlock& block, Vec4v color, Mask mask) {
@@ -454,12 +467,16 @@ void writeSingleRgba8(const DrawContext& draw, const PixelBlock* blocks, const F
       const Int stored = simd::loadBlockRows(row0, row1);
       const Vec4v d = unpackRgba8(stored);
       if constexpr (kBlend == BlendKind::SourceAlpha) {
+        // No clamp afterwards, unlike writeRgba8, with the same bits: s, a and d are in [0, 1]
+        // (d = k / 255 within an ulp of it), so s a + d (1 - a) is at least 0 and at most
+        // max(s, d) (a + (1 - a)) rounded a few times, a few ulp above 1 at worst; 255 times
+        // that is below 255.001 and rounds to 255, as the clamped 1 does.
         const Float sf = c.w, df = Float(1.0f) - c.w;
         c = Vec4v(c.x * sf + d.x * df, c.y * sf + d.y * df, c.z * sf + d.z * df, c.w * sf + d.w * df);
       } else {
         c = Vec4v(c.x + d.x, c.y + d.y, c.z + d.z, c.w + d.w);
+        c = Vec4v(clamp01(c.x), clamp01(c.y), clamp01(c.z), clamp01(c.w));
       }
-      c = Vec4v(clamp01(c.x), clamp01(c.y), clamp01(c.z), clamp01(c.w));
       simd::storeBlockRows(row0, row1, simd::select(mask, packRgba8(c), stored));
     }
   }
