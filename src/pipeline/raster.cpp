@@ -392,9 +392,24 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
     const bool interiorRow = by + kBlockHeight <= draw.framebufferHeight;
     int64_t base[3];
     for (int e = 0; e < 3; ++e) base[e] = prim.edgeC[e] + prim.edgeStepX[e] * bx0 + prim.edgeStepY[e] * by;
+    // Columns [fullBegin, fullEnd) hold the blocks wholly inside all three edges (trivially
+    // accepted: no edge test per block). Edge e at the least-covered lane of column c's block is
+    // inner + c * blockStepX[e], linear in c, so its non-negative columns are a half line.
+    int fullBegin = 0, fullEnd = columnCount;
+    for (int e = 0; e < 3; ++e) {
+      const int64_t inner = base[e] + minOffset[e], step = blockStepX[e];
+      if (step > 0) {
+        if (inner < 0) fullBegin = int(std::max<int64_t>(fullBegin, std::min<int64_t>((-inner + step - 1) / step, columnCount)));
+      } else if (inner < 0) {
+        fullEnd = 0;
+      } else if (step < 0) {
+        fullEnd = int(std::min<int64_t>(fullEnd, inner / -step + 1));
+      }
+    }
     int count = 0, lanes = 0;
     for (int c = 0; c < columnCount; ++c, base[0] += blockStepX[0], base[1] += blockStepX[1], base[2] += blockStepX[2]) {
-      if (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0) {
+      const bool full = c >= fullBegin && c < fullEnd;
+      if (!full && (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0)) {
         // Wholly outside an edge. Edge values change by blockStepX per column, so an edge that
         // does not grow to the right stays failed for the rest of the row, and one that grows
         // first reaches its block's corner ceil(deficit / step) columns on: jump there (the
@@ -416,7 +431,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
         continue;
       }
       Mask mask = columnInside[c] & rowInside;
-      if (base[0] + minOffset[0] < 0 || base[1] + minOffset[1] < 0 || base[2] + minOffset[2] < 0) {
+      if (!full && (base[0] + minOffset[0] < 0 || base[1] + minOffset[1] < 0 || base[2] + minOffset[2] < 0)) {
         if (narrow) [[likely]] {
           mask &= edgeCovers(base[0], narrowOffset[0]) & edgeCovers(base[1], narrowOffset[1]) &
                   edgeCovers(base[2], narrowOffset[2]);
