@@ -302,6 +302,22 @@ inline void interpolate(Float* varyings, const Float* col, const Float* row, Flo
   }
 }
 
+// rowTerms[p] = dy[p] * fy for the planes of a block row; unrolled for the common plane counts
+// (z and 1/w beside 4, 8 or 12 varyings), as interpolate.
+template <int kCount>
+inline void rowTermsFixed(Float* rowTerms, const float* dy, Float fy) {
+  for (int p = 0; p < kCount; ++p) rowTerms[p] = Float(dy[p]) * fy;
+}
+inline void computeRowTerms(Float* rowTerms, const float* dy, Float fy, int count) {
+  switch (count) {
+    case 6: return rowTermsFixed<6>(rowTerms, dy, fy);
+    case 10: return rowTermsFixed<10>(rowTerms, dy, fy);
+    case 14: return rowTermsFixed<14>(rowTerms, dy, fy);
+    default:
+      for (int p = 0; p < count; ++p) rowTerms[p] = Float(dy[p]) * fy;
+  }
+}
+
 int laneCount(const Mask* masks, int count) {
   int n = 0;
   for (int i = 0; i < count; ++i) n += std::popcount(simd::laneBits(masks[i]));
@@ -343,6 +359,8 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
   planes[0] = &prim.z;
   planes[1] = &prim.invW;
   for (int i = 0; i < varyingCount; ++i) planes[2 + i] = &prim.varyings[i];
+  float planeDy[2 + kMaxVaryings];
+  for (int p = 0; p < planeCount; ++p) planeDy[p] = planes[p]->dy;
 
   Mask columnInside[kMaxTileColumns];
   Float columnFragX[kMaxTileColumns];  // gl_FragCoord.x of the column's lanes
@@ -454,7 +472,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
     counters.fragmentsRasterized += lanes;
 
     const Float fy = Float(float(by - prim.refY)) + laneYf();
-    for (int p = 0; p < planeCount; ++p) rowTerms[p] = planes[p]->dy * fy;
+    computeRowTerms(rowTerms, planeDy, fy, planeCount);
     for (int i = 0; i < count; ++i) {
       const Float zi = scratch.columnTerms[columns[i]][0] + rowTerms[0];
       z[i] = clampDepth ? simd::clamp(zi, Float(0.0f), Float(1.0f)) : zi;
