@@ -284,6 +284,40 @@ inline Mask edgeCovers(int64_t base, Int offset) {
   return simd::greaterEqual(offset, Int(int32_t(threshold)));
 }
 
+// varyings[v] = col[v] + row[v] for v < n (times w when kPerspective), with the count a
+// compile-time constant for the common shapes so the loop unrolls into one load, add and store
+// per varying (the fixed-function colour alone: 4; colour and one texture unit: 8).
+template <bool kPerspective, int kCount>
+inline void interpolateFixed(Float* varyings, const Float* col, const Float* row, Float w) {
+  for (int v = 0; v < kCount; ++v) varyings[v] = kPerspective ? (col[v] + row[v]) * w : col[v] + row[v];
+}
+template <bool kPerspective>
+inline void interpolate(Float* varyings, const Float* col, const Float* row, Float w, int count) {
+  switch (count) {
+    case 4: return interpolateFixed<kPerspective, 4>(varyings, col, row, w);
+    case 8: return interpolateFixed<kPerspective, 8>(varyings, col, row, w);
+    case 12: return interpolateFixed<kPerspective, 12>(varyings, col, row, w);
+    default:
+      for (int v = 0; v < count; ++v) varyings[v] = kPerspective ? (col[v] + row[v]) * w : col[v] + row[v];
+  }
+}
+
+// rowTerms[p] = dy[p] * fy for the planes of a block row; unrolled for the common plane counts
+// (z and 1/w beside 4, 8 or 12 varyings), as interpolate.
+template <int kCount>
+inline void rowTermsFixed(Float* rowTerms, const float* dy, Float fy) {
+  for (int p = 0; p < kCount; ++p) rowTerms[p] = Float(dy[p]) * fy;
+}
+inline void computeRowTerms(Float* rowTerms, const float* dy, Float fy, int count) {
+  switch (count) {
+    case 6: return rowTermsFixed<6>(rowTerms, dy, fy);
+    case 10: return rowTermsFixed<10>(rowTerms, dy, fy);
+    case 14: return rowTermsFixed<14>(rowTerms, dy, fy);
+    default:
+      for (int p = 0; p < count; ++p) rowTerms[p] = Float(dy[p]) * fy;
+  }
+}
+
 int laneCount(const Mask* masks, int count) {
   int n = 0;
   for (int i = 0; i < count; ++i) n += std::popcount(simd::laneBits(masks[i]));
@@ -325,10 +359,14 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
   planes[0] = &prim.z;
   planes[1] = &prim.invW;
   for (int i = 0; i < varyingCount; ++i) planes[2 + i] = &prim.varyings[i];
+  float planeDy[2 + kMaxVaryings];
+  for (int p = 0; p < planeCount; ++p) planeDy[p] = planes[p]->dy;
 
   Mask columnInside[kMaxTileColumns];
+  Float columnFragX[kMaxTileColumns];  // gl_FragCoord.x of the column's lanes
   for (int c = 0; c < columnCount; ++c) {
     const int bx = bx0 + c * kBlockWidth;
+    columnFragX[c] = Float(float(bx) + 0.5f) + laneXf();
     const Float fx = Float(float(bx - prim.refX)) + laneXf();
     for (int p = 0; p < planeCount; ++p) scratch.columnTerms[c][p] = planes[p]->c0 + planes[p]->dx * fx;
     const Int px = Int(bx) + laneXi();
@@ -372,9 +410,24 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
     const bool interiorRow = by + kBlockHeight <= draw.framebufferHeight;
     int64_t base[3];
     for (int e = 0; e < 3; ++e) base[e] = prim.edgeC[e] + prim.edgeStepX[e] * bx0 + prim.edgeStepY[e] * by;
-    int count = 0;
+    // Columns [fullBegin, fullEnd) hold the blocks wholly inside all three edges (trivially
+    // accepted: no edge test per block). Edge e at the least-covered lane of column c's block is
+    // inner + c * blockStepX[e], linear in c, so its non-negative columns are a half line.
+    int fullBegin = 0, fullEnd = columnCount;
+    for (int e = 0; e < 3; ++e) {
+      const int64_t inner = base[e] + minOffset[e], step = blockStepX[e];
+      if (step > 0) {
+        if (inner < 0) fullBegin = int(std::max<int64_t>(fullBegin, std::min<int64_t>((-inner + step - 1) / step, columnCount)));
+      } else if (inner < 0) {
+        fullEnd = 0;
+      } else if (step < 0) {
+        fullEnd = int(std::min<int64_t>(fullEnd, inner / -step + 1));
+      }
+    }
+    int count = 0, lanes = 0;
     for (int c = 0; c < columnCount; ++c, base[0] += blockStepX[0], base[1] += blockStepX[1], base[2] += blockStepX[2]) {
-      if (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0) {
+      const bool full = c >= fullBegin && c < fullEnd;
+      if (!full && (base[0] + maxOffset[0] < 0 || base[1] + maxOffset[1] < 0 || base[2] + maxOffset[2] < 0)) {
         // Wholly outside an edge. Edge values change by blockStepX per column, so an edge that
         // does not grow to the right stays failed for the rest of the row, and one that grows
         // first reaches its block's corner ceil(deficit / step) columns on: jump there (the
@@ -396,7 +449,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
         continue;
       }
       Mask mask = columnInside[c] & rowInside;
-      if (base[0] + minOffset[0] < 0 || base[1] + minOffset[1] < 0 || base[2] + minOffset[2] < 0) {
+      if (!full && (base[0] + minOffset[0] < 0 || base[1] + minOffset[1] < 0 || base[2] + minOffset[2] < 0)) {
         if (narrow) [[likely]] {
           mask &= edgeCovers(base[0], narrowOffset[0]) & edgeCovers(base[1], narrowOffset[1]) &
                   edgeCovers(base[2], narrowOffset[2]);
@@ -412,13 +465,14 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       block.interior = interiorRow && bx + kBlockWidth <= draw.framebufferWidth;
       masks[count] = mask;
       columns[count] = c;
+      lanes += std::popcount(simd::laneBits(mask));
       ++count;
     }
     if (count == 0) continue;
-    counters.fragmentsRasterized += laneCount(masks, count);
+    counters.fragmentsRasterized += lanes;
 
     const Float fy = Float(float(by - prim.refY)) + laneYf();
-    for (int p = 0; p < planeCount; ++p) rowTerms[p] = planes[p]->dy * fy;
+    computeRowTerms(rowTerms, planeDy, fy, planeCount);
     for (int i = 0; i < count; ++i) {
       const Float zi = scratch.columnTerms[columns[i]][0] + rowTerms[0];
       z[i] = clampDepth ? simd::clamp(zi, Float(0.0f), Float(1.0f)) : zi;
@@ -434,6 +488,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       }
       count = kept;
       if (count == 0) continue;
+      lanes = laneCount(masks, count);
     }
 
     // Interpolation and shading.
@@ -444,9 +499,9 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       const Float w = perspective ? Float(1.0f) / invW : Float(1.0f);
       Float* varyings = scratch.varyings[i];
       if (!perspective) {
-        for (int v = 0; v < varyingCount; ++v) varyings[v] = col[2 + v] + rowTerms[2 + v];
+        interpolate<false>(varyings, col + 2, rowTerms + 2, w, varyingCount);
       } else if (allSmooth) {
-        for (int v = 0; v < varyingCount; ++v) varyings[v] = (col[2 + v] + rowTerms[2 + v]) * w;
+        interpolate<true>(varyings, col + 2, rowTerms + 2, w, varyingCount);
       } else {
         for (int v = 0; v < varyingCount; ++v) {
           const Float value = col[2 + v] + rowTerms[2 + v];
@@ -454,7 +509,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
         }
       }
       FragmentInput& in = scratch.inputs[i];
-      in.fragCoord = Vec4v(Float(float(blocks[i].bx) + 0.5f) + laneXf(), fragY, z[i], invW);
+      in.fragCoord = Vec4v(columnFragX[columns[i]], fragY, z[i], invW);
       in.coverage = masks[i];
       FragmentOutput& out = scratch.outputs[i];
       out.discarded = Mask::none();
@@ -463,11 +518,12 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
     }
     const FragmentShader& shader = *program.fragment;
     shader.runBlocks(scratch.inputs, scratch.outputs, count);
-    counters.fragmentsShaded += laneCount(masks, count);
+    counters.fragmentsShaded += lanes;
 
     // Discard, alpha test, late depth/stencil, colour writes.
     const FragmentOutput* outputs = scratch.outputs;
     if (program.mayDiscard || alphaTestOn || (!early && ops.depthStencil)) {
+      lanes = -1;
       // Late tests need the outputs beside their blocks: test in place, without compaction.
       for (int i = 0; i < count; ++i) {
         masks[i] &= ~outputs[i].discarded;
@@ -480,7 +536,7 @@ void rasterizeTriangleFast(const RasterPrimitive& prim, const TileRect& r, Raste
       }
     }
     ops.writeColors(draw, blocks, outputs, masks, count);
-    counters.pixelsWritten += laneCount(masks, count);
+    counters.pixelsWritten += lanes >= 0 ? lanes : laneCount(masks, count);
   }
 }
 
