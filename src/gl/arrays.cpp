@@ -469,6 +469,9 @@ GLINT_GL_ALIAS(glDrawRangeElementsEXT, glDrawRangeElements);
 GLINT_GL_API void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei n) {
   immediate([&](GlContext& c) {
     if (n < 0) return setError(c, GL_INVALID_VALUE);
+    // Every count is checked before anything is drawn (as Mesa).
+    for (GLsizei i = 0; i < n; ++i)
+      if (count[i] < 0) return setError(c, GL_INVALID_VALUE);
     for (GLsizei i = 0; i < n; ++i) glDrawArrays(mode, first[i], count[i]);
   });
 }
@@ -477,6 +480,8 @@ GLINT_GL_API void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei* cou
                                                  const void* const* indices, GLsizei n) {
   immediate([&](GlContext& c) {
     if (n < 0) return setError(c, GL_INVALID_VALUE);
+    for (GLsizei i = 0; i < n; ++i)
+      if (count[i] < 0) return setError(c, GL_INVALID_VALUE);
     for (GLsizei i = 0; i < n; ++i) drawElements(c, mode, count[i], type, indices[i]);
   });
 }

@@ -150,6 +150,9 @@ GLINT_GL_API void GLAPIENTRY glMultiDrawElementsBaseVertex(GLenum mode, const GL
   immediate([&](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (drawCount < 0) return setError(c, GL_INVALID_VALUE);
+    // Every count is checked before anything is drawn (as Mesa).
+    for (GLsizei i = 0; i < drawCount; ++i)
+      if (count[i] < 0) return setError(c, GL_INVALID_VALUE);
     for (GLsizei i = 0; i < drawCount; ++i) {
       const DrawScope scope(c, 1, baseVertex[i]);
       glDrawElements(mode, count[i], type, indices[i]);
