@@ -62,6 +62,8 @@ using glint::fuzz::Reader;
   X(glGetActiveUniformBlockiv) X(glBindFragDataLocation) X(glGetFragDataLocation) X(glPatchParameteri)            \
   X(glGenTextures) X(glBindTexture) X(glDeleteTextures) X(glActiveTexture) X(glTexImage2D) X(glTexImage3D)        \
   X(glTexSubImage2D) X(glTexParameteri) X(glTexParameterfv) X(glGenerateMipmap) X(glTexBuffer)                    \
+  X(glTexBufferRange) X(glTexSubImage3D) X(glTexStorage3D) X(glCopyTexSubImage3D) X(glGetTexLevelParameteriv)     \
+  X(glFramebufferTexture3D)                                                                                       \
   X(glTexStorage2D) X(glGenSamplers) X(glDeleteSamplers) X(glBindSampler) X(glSamplerParameteri)                  \
   X(glSamplerParameterf) X(glGenFramebuffers) X(glBindFramebuffer) X(glDeleteFramebuffers)                        \
   X(glFramebufferTexture2D) X(glFramebufferTextureLayer) X(glFramebufferRenderbuffer) X(glGenRenderbuffers)       \
@@ -156,6 +158,11 @@ constexpr GLenum kEnums[] = {
     GL_PRIMITIVE_RESTART_INDEX, GL_VERTEX_ATTRIB_ARRAY_ENABLED, GL_VERTEX_ATTRIB_ARRAY_DIVISOR,
     GL_VERTEX_ATTRIB_ARRAY_INTEGER, GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, GL_CURRENT_VERTEX_ATTRIB,
     GL_RENDERBUFFER_WIDTH, GL_RENDERBUFFER_INTERNAL_FORMAT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
+    // Array, rectangle and buffer textures: proxies, level parameters, bindings.
+    GL_PROXY_TEXTURE_2D_ARRAY, GL_PROXY_TEXTURE_1D_ARRAY, GL_PROXY_TEXTURE_RECTANGLE, GL_TEXTURE_WIDTH,
+    GL_TEXTURE_DEPTH, GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_BUFFER_DATA_STORE_BINDING, GL_TEXTURE_BUFFER_OFFSET,
+    GL_TEXTURE_BUFFER_SIZE, GL_TEXTURE_BINDING_BUFFER, GL_TEXTURE_BINDING_2D_ARRAY, GL_TEXTURE_BINDING_RECTANGLE,
+    GL_MAX_RECTANGLE_TEXTURE_SIZE, GL_RGB32I, GL_RGBA16UI, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER,
 };
 
 // Valid GLSL for every stage; mutate() damages copies of them. The hostile parts are in the
@@ -636,7 +643,39 @@ void textureOps(Reader& in, ClientMemory& m, int op) {
       CALL(glGenerateMipmap, target);
       CALL(glGenerateMipmapEXT, in.enumeration());
       break;
-    case 6: CALL(glTexBuffer, target, in.enumeration(), pickName(in, m)); break;
+    case 6:
+      // Buffer textures, array / rectangle uploads, layer copies and level queries (the GL 3.x
+      // targets: texture_buffer.cpp, texture.cpp).
+      switch (in.byte() % 7) {
+        case 0: CALL(glTexBuffer, target, in.enumeration(), pickName(in, m)); break;
+        case 1: CALL(glTexBufferRange, target, in.enumeration(), pickName(in, m), in.anyInt(), in.anyInt()); break;
+        case 2: {
+          const GLint x = in.anyInt(), y = in.anyInt(), z = in.byte() % 8 == 0 ? in.anyInt() : in.byte() % 5;
+          const GLsizei w = in.side(), h = in.side(), d = GLsizei(in.byte() % 6) - 1;
+          const GLenum format = in.enumeration(), type = in.enumeration();
+          CALL(glTexSubImage3D, target, in.byte() % 3, x, y, z, w, h, d, format, type,
+               unpackPointer(in, m, GL_PIXEL_UNPACK_BUFFER_BINDING));
+          break;
+        }
+        case 3:
+          CALL(glTexStorage3D, target, GLsizei(in.byte() % 9) - 1, in.enumeration(), in.side(), in.side(),
+               GLsizei(in.byte() % 9) - 1);
+          break;
+        case 4:
+          CALL(glCopyTexSubImage3D, target, in.byte() % 3, in.anyInt() % 64, in.anyInt() % 64,
+               in.byte() % 8 == 0 ? in.anyInt() : in.byte() % 5, in.anyInt() % 200, in.anyInt() % 200, in.side(), in.side());
+          break;
+        case 5: {
+          GLint v[4] = {};
+          CALL(glGetTexLevelParameteriv, target, in.byte() % 8 == 0 ? in.anyInt() : in.byte() % 3, in.enumeration(), v);
+          break;
+        }
+        default:
+          CALL(glFramebufferTexture3D, in.enumeration(), in.enumeration(), target, pickName(in, m), in.byte() % 3,
+               in.byte() % 8 == 0 ? in.anyInt() : in.byte() % 5);
+          break;
+      }
+      break;
     case 7: CALL(glTexStorage2D, target, GLsizei(in.byte() % 9) - 1, in.enumeration(), in.side(), in.side()); break;
     case 8: CALL(glActiveTexture, in.byte() % 2 ? GLenum(GL_TEXTURE0 + in.byte() % 18) : in.enumeration()); break;
     case 9: {

@@ -45,6 +45,12 @@ constexpr int bytesPerTexel(Format format) {
 bool isDepthFormat(Format format);
 const char* formatName(Format format);
 
+// Frees an Image's aligned storage; a view's (owned = false) belongs to someone else.
+struct ImageStorageFree {
+  bool owned = true;
+  void operator()(uint8_t* p) const;
+};
+
 class Image {
  public:
   Image() = default;
@@ -53,6 +59,10 @@ class Image {
   Image& operator=(const Image&);
   Image(Image&&) noexcept = default;
   Image& operator=(Image&&) noexcept = default;
+  // A 2D image over `width` x `height` texels of `format` at `data`, which stays owned elsewhere
+  // and must outlive the view: one layer of an array texture or one slice of a 3D texture used as
+  // a render target. Copies of a view own their texels.
+  static Image view(Format format, int width, int height, uint8_t* data);
 
   Format format() const { return format_; }
   int width() const { return width_; }
@@ -81,13 +91,10 @@ class Image {
   }
 
  private:
-  struct FreeAligned {
-    void operator()(uint8_t* p) const;
-  };
   Format format_ = Format::RGBA8;
   int width_ = 0, height_ = 0, depth_ = 0;
   size_t rowBytes_ = 0;
-  std::unique_ptr<uint8_t[], FreeAligned> storage_;
+  std::unique_ptr<uint8_t[], ImageStorageFree> storage_;
 };
 
 }  // namespace glint

@@ -1,5 +1,6 @@
-// Textures and samplers: 1D, 2D, 3D and cube-map textures with mip chains, and the sampling
-// functions shaders call (GL 1.5 spec section 3.8). Sampling works on one 8-lane block of
+// Textures and samplers: 1D, 2D, 3D, cube-map, 1D/2D array and rectangle textures with mip chains,
+// buffer textures (views of a buffer's bytes), and the sampling functions shaders call (GL 1.5
+// spec section 3.8, GL 3.3 sections 3.8.1-3.8.5 for arrays, rectangles and buffer textures). Sampling works on one 8-lane block of
 // fragments at a time (two 2x2 quads, see simd.h), so the level of detail comes from the
 // derivatives inside each quad.
 #pragma once
@@ -15,7 +16,31 @@
 
 namespace glint {
 
-enum class TextureType : uint8_t { k1D, k2D, k3D, kCube };
+// k1DArray stores its layers as the rows of each level (height = layers), k2DArray as the slices
+// (depth = layers); mip levels halve width (and height) only. kRect has one level and takes
+// unnormalized coordinates. kBuffer has no levels: its texels are a BufferTextureView.
+enum class TextureType : uint8_t { k1D, k2D, k3D, kCube, k1DArray, k2DArray, kRect, kBuffer };
+
+constexpr bool isArrayTexture(TextureType t) { return t == TextureType::k1DArray || t == TextureType::k2DArray; }
+
+// A buffer texture's texel format (GL 3.1 Table 3.15, ARB_texture_buffer_object_rgb32): 1, 2, 3 or
+// 4 components of one type.
+enum class BufferComponent : uint8_t { Unorm8, Unorm16, Half, Float, Int8, Int16, Int32, UInt8, UInt16, UInt32 };
+struct BufferTexelFormat {
+  BufferComponent component = BufferComponent::Unorm8;
+  uint8_t components = 4;
+  int bytesPerTexel() const;
+  bool isInteger() const { return component >= BufferComponent::Int8; }
+};
+// What a buffer texture reads: `size` bytes at `data` (the buffer object's own store, so later
+// changes to it are seen), at most maxTexels texels (GL_MAX_TEXTURE_BUFFER_SIZE).
+struct BufferTextureView {
+  const uint8_t* data = nullptr;
+  size_t size = 0;
+  BufferTexelFormat format;
+  size_t maxTexels = size_t(1) << 27;
+  size_t texelCount() const;
+};
 
 // Cube faces in GL order: +X, -X, +Y, -Y, +Z, -Z (GL_TEXTURE_CUBE_MAP_POSITIVE_X + i).
 inline constexpr int kCubeFaces = 6;
@@ -79,6 +104,14 @@ class Texture {
 
   TextureType type() const { return type_; }
   int faceCount() const { return type_ == TextureType::kCube ? kCubeFaces : 1; }
+  // Layers of an array texture's level (1 for other types).
+  int layers(int level = 0) const;
+  // Buffer textures: the bytes they read (set by the owner, e.g. at glTexBuffer and before draws).
+  const BufferTextureView& bufferView() const { return buffer_; }
+  void setBufferView(const BufferTextureView& view) {
+    buffer_ = view;
+    ++version_;
+  }
   int levelCount() const { return int(faces_[0].size()); }
   // The format of the first level present (all levels of a complete texture share it).
   Format format() const;
@@ -121,6 +154,7 @@ class Texture {
   // lastLevel_[b]: p of section 3.8.8 for level_base b, the level where b's chain reaches 1x1x1.
   std::vector<int> lastLevel_;
   Format format_ = Format::RGBA8;  // format(), derived with chainEnd_
+  BufferTextureView buffer_;
   uint64_t version_ = 0;
 };
 
@@ -140,6 +174,12 @@ Vec4v sampleGrad(const Texture& texture, const SamplerState& sampler, const Vec3
 // depth texel(s) per compareFunc, filtered (PCF for LINEAR); result in [0, 1] in every channel
 // per depthMode. 2D textures only.
 Vec4v sampleShadow(const Texture& texture, const SamplerState& sampler, const Vec3v& coords, simd::Float reference);
+
+// texelFetch of a buffer texture (GL 3.1 section 3.8.1): texel `index` per lane; an index outside
+// [0, texelCount) reads (0, 0, 0, 0). Normalized and float formats give floats; integer formats
+// give their (sign- or zero-extended) 32-bit integers bit for bit in the float lanes. Missing
+// components read 0, alpha 1 (integer 1 for integer formats).
+Vec4v fetchBuffer(const BufferTextureView& view, simd::Int index);
 
 // Cube-map face selection (GL 1.5 Table 3.19): major axis of the direction, face index in GL order
 // and the face-local (s, t) in [0, 1]. Exposed for tests and for techniques that render cube faces.

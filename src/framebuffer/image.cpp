@@ -32,7 +32,21 @@ const char* formatName(Format format) {
   return "?";
 }
 
-void Image::FreeAligned::operator()(uint8_t* p) const { std::free(p); }
+void ImageStorageFree::operator()(uint8_t* p) const {
+  if (owned) std::free(p);
+}
+
+Image Image::view(Format format, int width, int height, uint8_t* data) {
+  Image v;
+  if (width <= 0 || height <= 0 || !data) return v;
+  v.format_ = format;
+  v.width_ = width;
+  v.height_ = height;
+  v.depth_ = 1;
+  v.rowBytes_ = size_t(width) * size_t(bytesPerTexel(format));
+  v.storage_ = std::unique_ptr<uint8_t[], ImageStorageFree>(data, ImageStorageFree{false});
+  return v;
+}
 
 Image::Image(Format format, int width, int height, int depth)
     : format_(format), width_(width), height_(height), depth_(depth) {

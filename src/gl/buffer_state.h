@@ -71,6 +71,7 @@ struct BufferState {
   std::unordered_map<const SyncObject*, std::unique_ptr<SyncObject>> syncs;  // by the GLsync handed out
   // Generic binding points (glBindBuffer targets of GL 3.0 / 3.1).
   std::shared_ptr<BufferObject> uniformBuffer, copyReadBuffer, copyWriteBuffer, transformFeedbackBuffer;
+  std::shared_ptr<BufferObject> textureBuffer;  // GL_TEXTURE_BUFFER (texture_buffer.cpp)
   std::array<IndexedBufferBinding, kMaxUniformBufferBindings> uniform{};
   std::array<IndexedBufferBinding, kMaxTransformFeedbackBuffers> feedback{};
   std::unordered_map<GLuint, ProgramBlocks> programs;  // by program name

@@ -23,14 +23,18 @@ GlContext::GlContext() {
   projection.maxDepth = kMaxProjectionStackDepth;
   color.maxDepth = kMaxColorStackDepth;
   for (auto& m : textureMatrix) m.maxDepth = kMaxTextureStackDepth;
-  static constexpr GLenum kTargets[kTexTargetCount] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D,
-                                                       GL_TEXTURE_CUBE_MAP};
-  static constexpr glint::TextureType kTypes[kTexTargetCount] = {glint::TextureType::k1D, glint::TextureType::k2D,
-                                                                 glint::TextureType::k3D, glint::TextureType::kCube};
+  static constexpr GLenum kTargets[kTexTargetCount] = {GL_TEXTURE_1D,       GL_TEXTURE_2D,       GL_TEXTURE_3D,
+                                                       GL_TEXTURE_CUBE_MAP, GL_TEXTURE_1D_ARRAY, GL_TEXTURE_2D_ARRAY,
+                                                       GL_TEXTURE_RECTANGLE, GL_TEXTURE_BUFFER};
+  static constexpr glint::TextureType kTypes[kTexTargetCount] = {
+      glint::TextureType::k1D,      glint::TextureType::k2D,      glint::TextureType::k3D,
+      glint::TextureType::kCube,    glint::TextureType::k1DArray, glint::TextureType::k2DArray,
+      glint::TextureType::kRect,    glint::TextureType::kBuffer};
   for (int t = 0; t < kTexTargetCount; ++t) {
     defaultTextures[t] = std::make_shared<TextureObject>();
     defaultTextures[t]->target = kTargets[t];
     defaultTextures[t]->texture = glint::Texture(kTypes[t]);
+    if (t == kTexRect) setRectangleDefaults(*defaultTextures[t]);
     for (auto& unit : s.texture.unit) unit.bound[t] = defaultTextures[t];
   }
   fixedFunction = std::make_unique<FixedFunctionCache>();

@@ -36,6 +36,7 @@
 #include "gl/fixed_function.h"
 #include "gl/pixel_transfer.h"
 #include "gl/texture_core.h"
+#include "gl/texture_targets.h"
 
 // Every exported GL / OSMesa function is defined with this (the library builds with hidden
 // visibility).
@@ -130,6 +131,7 @@ struct TextureObject {
   // Indexed [face][level].
   std::array<std::array<TextureLevelInfo, kMaxTextureLevels>, 6> levels{};
   TextureCoreParams core;  // GL 3.x parameters (texture_core.h)
+  TextureBufferParams buffer;  // buffer textures' glTexBuffer state (texture_targets.h)
 };
 
 struct RenderbufferObject {
@@ -149,6 +151,9 @@ struct FramebufferAttachment {
   int level = 0;
   int zoffset = 0;       // the 3D slice or array layer
   bool layered = false;  // glFramebufferTexture of a 3D, cube or array texture (GL 3.2)
+  // The 2D view of that slice or layer that glint renders into (fbo.cpp's attachmentImage
+  // refreshes it when the texture level moved); null for other attachments.
+  mutable std::shared_ptr<glint::Image> layerView;
 };
 
 struct FramebufferObject {
@@ -377,7 +382,11 @@ struct TexEnvState {
 };
 
 // Texture binding targets, as indexes.
-enum TextureTargetIndex : int { kTex1D = 0, kTex2D = 1, kTex3D = 2, kTexCube = 3, kTexTargetCount = 4 };
+// 1D/2D arrays, rectangles and buffer textures (GL 3.0-3.1, texture_targets.h) follow GL 1.5's four.
+enum TextureTargetIndex : int {
+  kTex1D = 0, kTex2D = 1, kTex3D = 2, kTexCube = 3,
+  kTex1DArray = 4, kTex2DArray = 5, kTexRect = 6, kTexBuffer = 7, kTexTargetCount = 8
+};
 
 struct TextureUnitState {
   std::array<bool, kTexTargetCount> enabled{};

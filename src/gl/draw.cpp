@@ -540,7 +540,8 @@ FixedFunctionState buildFixedFunctionState(const GlContext& c) {
     if (!t) continue;
     const glint::SamplerState sampler = effectiveSampler(c, u, *t);
     if (!t->texture.isComplete(sampler)) continue;
-    fu.target = highestPriorityTarget(tu.enabled[kTex1D], tu.enabled[kTex2D], tu.enabled[kTex3D], tu.enabled[kTexCube]);
+    fu.target = highestPriorityTarget(tu.enabled[kTex1D], tu.enabled[kTex2D], tu.enabled[kTex3D], tu.enabled[kTexCube],
+                                      tu.enabled[kTexRect]);
     fu.texture = &t->texture;
     fu.sampler = sampler;
     fu.baseFormat = baseFormatOf(*t);
@@ -585,7 +586,7 @@ FixedFunctionState buildFixedFunctionState(const GlContext& c) {
 
 const TextureObject* effectiveTexture(const GlContext& c, int unit) {
   const TextureUnitState& tu = c.s.texture.unit[unit];
-  for (int t : {kTexCube, kTex3D, kTex2D, kTex1D})
+  for (int t : {kTexCube, kTex3D, kTexRect, kTex2D, kTex1D})
     if (tu.enabled[t]) return tu.bound[t].get();
   return nullptr;
 }

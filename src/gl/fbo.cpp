@@ -1,12 +1,13 @@
 // Framebuffer and renderbuffer objects: EXT_framebuffer_object and the GL 3.0 core API
 // (ARB_framebuffer_object, GL 3.0 section 4.4; glFramebufferTexture of GL 3.2), mapped to
-// glint::Framebuffer with texture levels (2D, cube faces) and renderbuffers as attachments.
+// glint::Framebuffer with texture levels (2D, rectangle, cube faces; one 3D slice or array layer
+// through a 2D view of it) and renderbuffers as attachments.
 // GL_FRAMEBUFFER / GL_DRAW_FRAMEBUFFER bind GlContext::boundFramebuffer, GL_READ_FRAMEBUFFER
 // binds core30.readFramebuffer; draws use the first, reads (glReadPixels, glCopyTex*, blits) the
 // second. Completeness: in a core context GL 3.0's rules (4.4.4: no dimension, draw buffer or
 // read buffer conditions, as Mesa with ARB_ES2_compatibility), in a compatibility context the
 // EXT rules; what glint cannot render to (formats other than RGBA8 / RGBA32F colour, Depth24 /
-// Depth32F, Stencil8, 3D slices, array layers, layered attachments) is
+// Depth32F, Stencil8, layered attachments) is
 // GL_FRAMEBUFFER_UNSUPPORTED. Errors and their kinds follow Mesa's (fbobject.c). Consumes
 // GlContext (context.h); called by GL programs and by draw.cpp (framebufferObjectTarget).
 #include <algorithm>
@@ -33,14 +34,33 @@ const TextureObject* attachedTexture(GlContext& c, const FramebufferAttachment& 
   return it == c.shared->textures.end() ? nullptr : it->second.get();
 }
 
-// A texture attachment glint cannot draw into: a 3D slice, an array layer or a layered
-// attachment (glint images are 2D render targets and there is no gl_Layer routing).
+// A texture attachment glint cannot draw into: a layered attachment (there is no gl_Layer
+// routing; a single 3D slice or array layer is drawn through a view of it, see attachmentImage).
 bool unsupportedTextureAttachment(GlContext& c, const FramebufferAttachment& a) {
   if (a.type != GL_TEXTURE) return false;
   const TextureObject* t = attachedTexture(c, a);
   if (!t) return false;
   return a.layered || (t->target != GL_TEXTURE_1D && t->target != GL_TEXTURE_2D && t->target != GL_TEXTURE_CUBE_MAP &&
-                       t->target != GL_TEXTURE_RECTANGLE);
+                       t->target != GL_TEXTURE_RECTANGLE && t->target != GL_TEXTURE_3D &&
+                       t->target != GL_TEXTURE_1D_ARRAY && t->target != GL_TEXTURE_2D_ARRAY);
+}
+
+// One slice of a 3D texture level or one layer of an array level as a 2D image (GL 3.0 section
+// 4.4.2: glFramebufferTextureLayer / glFramebufferTexture3D attach that 2D image). Null when the
+// layer is beyond the level (the attachment is then incomplete, as in Mesa).
+glint::Image* layerImage(GlContext& c, const FramebufferAttachment& a, GLenum target, glint::Image& level) {
+  const bool rows = target == GL_TEXTURE_1D_ARRAY;
+  const int layers = rows ? level.height() : level.depth();
+  if (a.zoffset < 0 || a.zoffset >= layers) return nullptr;
+  uint8_t* data = rows ? level.texel(0, a.zoffset) : level.texel(0, 0, a.zoffset);
+  const int height = rows ? 1 : level.height();
+  const std::shared_ptr<glint::Image>& v = a.layerView;
+  if (!v || v->data() != data || v->width() != level.width() || v->height() != height || v->format() != level.format()) {
+    // A draw still queued may hold the old view: it lives until the frame's flush.
+    if (v) c.frame.keepAlive.push_back(v);
+    a.layerView = std::make_shared<glint::Image>(glint::Image::view(level.format(), level.width(), height, data));
+  }
+  return a.layerView.get();
 }
 
 // The image of an attachment; `stencilPlane`: the stencil half of a packed depth-stencil
@@ -59,7 +79,11 @@ glint::Image* attachmentImage(GlContext& c, const FramebufferAttachment& a, bool
     int face = isCubeFace(a.textureTarget) ? int(a.textureTarget - GL_TEXTURE_CUBE_MAP_POSITIVE_X) : 0;
     if (a.level >= t.levelCount() || face >= t.faceCount()) return nullptr;
     glint::Image& img = t.level(a.level, face);
-    return img.empty() ? nullptr : &img;
+    if (img.empty()) return nullptr;
+    const GLenum target = it->second->target;
+    if (!a.layered && (target == GL_TEXTURE_3D || target == GL_TEXTURE_1D_ARRAY || target == GL_TEXTURE_2D_ARRAY))
+      return layerImage(c, a, target, img);
+    return &img;
   }
   return nullptr;
 }

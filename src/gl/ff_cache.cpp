@@ -21,6 +21,7 @@ bool textureMatches(const Texture& texture, FfTextureTarget target) {
     case FfTextureTarget::k2D: return texture.type() == TextureType::k2D;
     case FfTextureTarget::k3D: return texture.type() == TextureType::k3D;
     case FfTextureTarget::Cube: return texture.type() == TextureType::kCube;
+    case FfTextureTarget::Rect: return texture.type() == TextureType::kRect;
     case FfTextureTarget::None: return false;
   }
   return false;
@@ -127,7 +128,8 @@ FfShapeKey ffShapeKey(const FixedFunctionState& s) {
     FfUnitKey& k = f.units[u];
     k.target = uint8_t(unit.target);
     // Depth comparison (GL 1.4 ARB_shadow) through glint::sampleShadow, which takes 2D textures.
-    k.shadow = unit.sampler.compareEnabled && isDepthFormat(unit.texture->format()) && unit.target == FfTextureTarget::k2D;
+    k.shadow = unit.sampler.compareEnabled && isDepthFormat(unit.texture->format()) &&
+              (unit.target == FfTextureTarget::k2D || unit.target == FfTextureTarget::Rect);
     k.baseFormat = uint8_t(unit.baseFormat);
     k.envMode = uint8_t(unit.envMode);
     if (unit.envMode == FfTexEnvMode::Combine) {

@@ -115,9 +115,9 @@ struct FfFogState {
 // ---------------------------------------------------------------------------------------------
 // Fragment processing state
 
-// The texture target a unit samples: the highest-priority enabled target (cube > 3D > 2D > 1D,
-// section 3.8.16); see highestPriorityTarget.
-enum class FfTextureTarget : uint8_t { None, k1D, k2D, k3D, Cube };
+// The texture target a unit samples: the highest-priority enabled target (cube > 3D > rectangle >
+// 2D > 1D, section 3.8.16 and ARB_texture_rectangle); see highestPriorityTarget.
+enum class FfTextureTarget : uint8_t { None, k1D, k2D, k3D, Cube, Rect };
 // The texture's base internal format (Table 3.15), which selects the texture environment row
 // (Tables 3.24, 3.25). Depth textures use the format their GL_DEPTH_TEXTURE_MODE reads as.
 enum class FfBaseFormat : uint8_t { Alpha, Luminance, LuminanceAlpha, Intensity, Rgb, Rgba };
@@ -179,9 +179,11 @@ struct FixedFunctionState {
   FfPointState point;  // the program always writes VertexOutput::pointSize: set RasterState::programPointSize
 };
 
-inline FfTextureTarget highestPriorityTarget(bool enabled1D, bool enabled2D, bool enabled3D, bool enabledCube) {
+inline FfTextureTarget highestPriorityTarget(bool enabled1D, bool enabled2D, bool enabled3D, bool enabledCube,
+                                            bool enabledRect = false) {
   return enabledCube ? FfTextureTarget::Cube
          : enabled3D ? FfTextureTarget::k3D
+         : enabledRect ? FfTextureTarget::Rect
          : enabled2D ? FfTextureTarget::k2D
          : enabled1D ? FfTextureTarget::k1D
                      : FfTextureTarget::None;

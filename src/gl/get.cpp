@@ -89,6 +89,10 @@ bool queryState(GlContext& c, GLenum pname, Values& r) {
     for (int i = 0; i < n; ++i) r.put(tmp[i]);
     return true;
   }
+  if (int n = getTextureTargetValues(c, pname, tmp)) {  // array, rectangle, buffer textures (texture_buffer.cpp)
+    for (int i = 0; i < n; ++i) r.put(tmp[i]);
+    return true;
+  }
   switch (pname) {
     // Current values
     case GL_CURRENT_COLOR: r.kind = Kind::Normalized; r.put4(s.current.color); return true;
@@ -371,7 +375,7 @@ const char* extensionsString() {
          "GL_EXT_separate_specular_color GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
          "GL_SGIS_texture_lod GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader "
          "GL_ARB_shading_language_100 GL_ARB_tessellation_shader GL_ARB_vertex_array_object "
-         "GL_ARB_explicit_attrib_location";
+         "GL_ARB_explicit_attrib_location GL_ARB_texture_rectangle";
 }
 }  // namespace glint::gl
 

@@ -92,6 +92,10 @@ int targetIndex(TextureType t) {
     case TextureType::k1D: return kTex1D;
     case TextureType::k3D: return kTex3D;
     case TextureType::kCube: return kTexCube;
+    case TextureType::k1DArray: return kTex1DArray;
+    case TextureType::k2DArray: return kTex2DArray;
+    case TextureType::kRect: return kTexRect;
+    case TextureType::kBuffer: return kTexBuffer;
     default: return kTex2D;
   }
 }
@@ -110,6 +114,8 @@ void bindSamplers(GlContext& c, ProgramObject& p) {
       c.frame.keepAlive.push_back(t);
       const size_t u8 = size_t(unit);
       // A sampler object bound to the unit overrides the texture's sampling state (GL 3.3).
+      // A buffer texture reads its buffer's bytes as they are at this draw (texture_buffer.cpp).
+      if (u.samplerType == TextureType::kBuffer) refreshBufferView(*t);
       const SamplerState sampler = effectiveSampler(c, unit, *t);
       if (p.unitTexture[u8] == &t->texture && std::memcmp(&p.unitSampler[u8], &sampler, sizeof(SamplerState)) == 0) continue;
       settleProgram(c, p);

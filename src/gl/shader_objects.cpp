@@ -123,6 +123,10 @@ GLenum uniformGlType(const glsl::ActiveUniform& u) {
       case TextureType::k2D: return u.shadow ? GL_SAMPLER_2D_SHADOW : GL_SAMPLER_2D;
       case TextureType::k3D: return GL_SAMPLER_3D;
       case TextureType::kCube: return GL_SAMPLER_CUBE;
+      case TextureType::k1DArray: return u.shadow ? GL_SAMPLER_1D_ARRAY_SHADOW : GL_SAMPLER_1D_ARRAY;
+      case TextureType::k2DArray: return u.shadow ? GL_SAMPLER_2D_ARRAY_SHADOW : GL_SAMPLER_2D_ARRAY;
+      case TextureType::kRect: return u.shadow ? GL_SAMPLER_2D_RECT_SHADOW : GL_SAMPLER_2D_RECT;
+      case TextureType::kBuffer: return GL_SAMPLER_BUFFER;
     }
   }
   if (u.columns > 1) {

@@ -50,6 +50,7 @@ bool* capabilityFlag(GlContext& c, GLenum cap) {
     case GL_TEXTURE_2D: return &unit.enabled[kTex2D];
     case GL_TEXTURE_3D: return &unit.enabled[kTex3D];
     case GL_TEXTURE_CUBE_MAP: return &unit.enabled[kTexCube];
+    case GL_TEXTURE_RECTANGLE: return &unit.enabled[kTexRect];  // ARB_texture_rectangle (compatibility)
     case GL_TEXTURE_GEN_S: return &unit.gen[0].enabled;
     case GL_TEXTURE_GEN_T: return &unit.gen[1].enabled;
     case GL_TEXTURE_GEN_R: return &unit.gen[2].enabled;

@@ -21,6 +21,10 @@ int targetIndex(GLenum target) {
     case GL_TEXTURE_2D: case GL_PROXY_TEXTURE_2D: return kTex2D;
     case GL_TEXTURE_3D: case GL_PROXY_TEXTURE_3D: return kTex3D;
     case GL_TEXTURE_CUBE_MAP: case GL_PROXY_TEXTURE_CUBE_MAP: return kTexCube;
+    case GL_TEXTURE_1D_ARRAY: case GL_PROXY_TEXTURE_1D_ARRAY: return kTex1DArray;
+    case GL_TEXTURE_2D_ARRAY: case GL_PROXY_TEXTURE_2D_ARRAY: return kTex2DArray;
+    case GL_TEXTURE_RECTANGLE: case GL_PROXY_TEXTURE_RECTANGLE: return kTexRect;
+    case GL_TEXTURE_BUFFER: return kTexBuffer;
     default:
       if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) return kTexCube;
       return -1;
@@ -32,7 +36,8 @@ int faceOf(GLenum target) {
              : 0;
 }
 bool isProxy(GLenum t) {
-  return t == GL_PROXY_TEXTURE_1D || t == GL_PROXY_TEXTURE_2D || t == GL_PROXY_TEXTURE_3D || t == GL_PROXY_TEXTURE_CUBE_MAP;
+  return t == GL_PROXY_TEXTURE_1D || t == GL_PROXY_TEXTURE_2D || t == GL_PROXY_TEXTURE_3D || t == GL_PROXY_TEXTURE_CUBE_MAP ||
+         t == GL_PROXY_TEXTURE_1D_ARRAY || t == GL_PROXY_TEXTURE_2D_ARRAY || t == GL_PROXY_TEXTURE_RECTANGLE;
 }
 
 glint::Format imageFormat(GLenum internalFormat) {
@@ -170,21 +175,26 @@ void roundGeneratedLevels(TextureObject& t, int base) {
 
 namespace {
 
-int maxLevelsFor(int ti) { return ti == kTex3D ? kMax3DTextureLevels : kMaxTextureLevels; }
+int maxLevelsFor(int ti) {
+  return ti == kTex3D ? kMax3DTextureLevels : ti == kTexRect || ti == kTexBuffer ? 1 : kMaxTextureLevels;
+}
+// The dimension (1: height, 2: depth) that holds an array texture's layers, -1 for other targets.
+int layerDimension(int ti) { return ti == kTex1DArray ? 1 : ti == kTex2DArray ? 2 : -1; }
 int maxSizeFor(int ti) { return 1 << (maxLevelsFor(ti) - 1); }
 
 void regenerateMipmaps(TextureObject& t, int face) {
   if (t.generateMipmap && t.sampler.baseLevel == 0) {
     t.texture.generateMipmaps(t.sampler.baseLevel);
     roundGeneratedLevels(t, t.sampler.baseLevel);
-    int w = t.levels[face][0].width, h = t.levels[face][0].height, d = t.levels[face][0].depth;
+    (void)face;
     for (int f = 0; f < t.texture.faceCount(); ++f)
       for (int l = 1; l < kMaxTextureLevels && l < t.texture.levelCount(); ++l) {
         TextureLevelInfo& info = t.levels[f][l];
         info = t.levels[f][0];
-        info.width = std::max(1, w >> l);
-        info.height = t.levels[f][0].height > 1 || t.texture.type() != glint::TextureType::k1D ? std::max(1, h >> l) : 1;
-        info.depth = t.texture.type() == glint::TextureType::k3D ? std::max(1, d >> l) : 1;
+        // The generated sizes (array layers stay, other dimensions halve).
+        info.width = t.texture.level(l, f).width();
+        info.height = t.texture.level(l, f).height();
+        info.depth = t.texture.level(l, f).depth();
         info.border = 0;
       }
   }
@@ -197,9 +207,9 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
   if (!beginStateChange(c)) return;
   int ti = targetIndex(target);
   bool targetOk = (dims == 1 && (target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D)) ||
-                  (dims == 3 && (target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D)) ||
+                  (dims == 3 && (target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D || ti == kTex2DArray)) ||
                   (dims == 2 && (target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D ||
-                                 target == GL_PROXY_TEXTURE_CUBE_MAP ||
+                                 target == GL_PROXY_TEXTURE_CUBE_MAP || ti == kTex1DArray || ti == kTexRect ||
                                  (ti == kTexCube && target != GL_TEXTURE_CUBE_MAP)));
   if (!targetOk) return setError(c, GL_INVALID_ENUM);
   GLenum base = baseInternalFormat(GLenum(internalFormat));
@@ -210,12 +220,19 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
     if (format == GL_STENCIL_INDEX) return setError(c, GL_INVALID_ENUM);
   }
   if (!formatsAgree(GLenum(internalFormat), format)) return setError(c, GL_INVALID_OPERATION);
-  if (isDepthBase(base) && dims == 3) return setError(c, GL_INVALID_OPERATION);
+  if (isDepthBase(base) && ti == kTex3D) return setError(c, GL_INVALID_OPERATION);
   if (level < 0 || level >= maxLevelsFor(ti)) return setError(c, GL_INVALID_VALUE);
   if (border < 0 || border > 1) return setError(c, GL_INVALID_VALUE);
-  int maxSize = maxSizeFor(ti) >> level;
-  if (!validSize(w, border, std::max(1, maxSize)) || (dims >= 2 && !validSize(h, border, std::max(1, maxSize))) ||
-      (dims >= 3 && !validSize(d, border, std::max(1, maxSize))))
+  // Rectangle textures have no border (ARB_texture_rectangle); array layers never have one and
+  // do not shrink with the level (GL 3.0 section 3.8.1).
+  if (border != 0 && ti == kTexRect) return setError(c, GL_INVALID_VALUE);
+  const int layerDim = layerDimension(ti);
+  int maxSize = ti == kTexRect ? kMaxTextureSize : maxSizeFor(ti) >> level;
+  auto validDim = [&](int dim, int size) {
+    if (dim == layerDim) return size >= 0 && size <= kMaxArrayTextureLayers;
+    return validSize(size, border, std::max(1, maxSize));
+  };
+  if (!validDim(0, w) || (dims >= 2 && !validDim(1, h)) || (dims >= 3 && !validDim(2, d)))
     return setError(c, GL_INVALID_VALUE);
   if (ti == kTexCube && w != h) return setError(c, GL_INVALID_VALUE);
   if (dims < 2) h = 1;
@@ -235,7 +252,8 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
   // gallium state tracker (which strips them too), the level then reads back as the inner image:
   // GL_TEXTURE_WIDTH/HEIGHT/DEPTH without the border, GL_TEXTURE_BORDER 0, and glTexSubImage
   // offsets start at 0.
-  int iw = w - 2 * border, ih = dims >= 2 ? h - 2 * border : 1, id = dims >= 3 ? d - 2 * border : 1;
+  const int yBorder = dims >= 2 && layerDim != 1 ? border : 0, zBorder = dims >= 3 && layerDim != 2 ? border : 0;
+  int iw = w - 2 * border, ih = dims >= 2 ? h - 2 * yBorder : 1, id = dims >= 3 ? d - 2 * zBorder : 1;
   info.width = iw;
   info.height = ih;
   info.depth = id;
@@ -258,7 +276,7 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
       for (int y = 0; y < ih; ++y) {
         uint8_t* row = img.texel(0, y, z);
         for (int x = 0; x < iw; ++x) {
-          size_t src = (size_t(z + (dims >= 3 ? border : 0)) * h + size_t(y + (dims >= 2 ? border : 0))) * w + size_t(x + border);
+          size_t src = (size_t(z + zBorder) * h + size_t(y + yBorder)) * w + size_t(x + border);
           storeGroup(row + x * bpt, f, core, isSignedType(type), texels[src]);
         }
       }
@@ -275,9 +293,10 @@ void texSubImage(GlContext& c, int dims, GLenum target, GLint level, GLint xoff,
                  GLsizei h, GLsizei d, GLenum format, GLenum type, const void* pixels) {
   if (!beginStateChange(c)) return;
   int ti = targetIndex(target);
-  bool targetOk = (dims == 1 && target == GL_TEXTURE_1D) || (dims == 3 && target == GL_TEXTURE_3D) ||
-                  (dims == 2 && (target == GL_TEXTURE_2D || (ti == kTexCube && target != GL_TEXTURE_CUBE_MAP &&
-                                                             target != GL_PROXY_TEXTURE_CUBE_MAP)));
+  bool targetOk = (dims == 1 && target == GL_TEXTURE_1D) ||
+                  (dims == 3 && (target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY)) ||
+                  (dims == 2 && (target == GL_TEXTURE_2D || target == GL_TEXTURE_1D_ARRAY || target == GL_TEXTURE_RECTANGLE ||
+                                 (ti == kTexCube && target != GL_TEXTURE_CUBE_MAP && target != GL_PROXY_TEXTURE_CUBE_MAP)));
   if (!targetOk) return setError(c, GL_INVALID_ENUM);
   GLenum fe = validateFormatType(format, type);
   if (fe != GL_NO_ERROR) return setError(c, fe);
@@ -392,14 +411,17 @@ GLINT_GL_API void GLAPIENTRY glBindTexture(GLenum target, GLuint texture) {
       unit.bound[ti] = c.defaultTextures[ti];
       return;
     }
-    static constexpr glint::TextureType kTypes[] = {glint::TextureType::k1D, glint::TextureType::k2D,
-                                                    glint::TextureType::k3D, glint::TextureType::kCube};
+    static constexpr glint::TextureType kTypes[kTexTargetCount] = {
+        glint::TextureType::k1D,      glint::TextureType::k2D,      glint::TextureType::k3D,
+        glint::TextureType::kCube,    glint::TextureType::k1DArray, glint::TextureType::k2DArray,
+        glint::TextureType::kRect,    glint::TextureType::kBuffer};
     auto& obj = c.shared->textures[texture];
     if (!obj) {
       obj = std::make_shared<TextureObject>();
       obj->name = texture;
       obj->target = target;
       obj->texture = glint::Texture(kTypes[ti]);
+      if (ti == kTexRect) setRectangleDefaults(*obj);
     } else if (obj->target != target) {
       return setError(c, GL_INVALID_OPERATION);
     }
@@ -556,8 +578,9 @@ GLINT_GL_API void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum
                                               GLsizei width, GLsizei height, GLint border) {
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;
-    if (target == GL_PROXY_TEXTURE_2D || target == GL_TEXTURE_CUBE_MAP || targetIndex(target) < 0 || targetIndex(target) == kTex1D ||
-        targetIndex(target) == kTex3D)
+    const int ti = targetIndex(target);
+    if (isProxy(target) || target == GL_TEXTURE_CUBE_MAP || ti < 0 || ti == kTex1D || ti == kTex3D || ti == kTex2DArray ||
+        ti == kTexBuffer)
       return setError(c, GL_INVALID_ENUM);
     bool depth = isDepthBase(baseInternalFormat(internalFormat));
     std::vector<glint::Vec4> px;
@@ -631,8 +654,9 @@ GLINT_GL_API void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum fo
   immediate([&](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     TextureObject* t = boundTexture(c, target);
-    if (!t || isProxy(target) || target == GL_TEXTURE_CUBE_MAP) return setError(c, GL_INVALID_ENUM);
-    if (level < 0 || level >= kMaxTextureLevels) return setError(c, GL_INVALID_VALUE);
+    if (!t || isProxy(target) || target == GL_TEXTURE_CUBE_MAP || target == GL_TEXTURE_BUFFER)
+      return setError(c, GL_INVALID_ENUM);
+    if (level < 0 || level >= maxLevelsFor(targetIndex(target))) return setError(c, GL_INVALID_VALUE);
     GLenum fe = validateFormatType(format, type);
     if (fe != GL_NO_ERROR) return setError(c, fe);
     if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) return setError(c, GL_INVALID_ENUM);
@@ -661,7 +685,7 @@ GLINT_GL_API void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum fo
     PackOptions o;
     o.applyTransfer = false;
     o.luminanceFromRed = true;
-    o.image3D = target == GL_TEXTURE_3D;
+    o.image3D = target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY;
     o.integerSigned = core && core->kind == TexelKind::Int;
     o.clampColor = !(core && (core->kind == TexelKind::Float || core->kind == TexelKind::Snorm));
     GLenum err = GL_NO_ERROR;
@@ -829,18 +853,27 @@ int texParamCount(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR || pna
 void texParameter(GlContext& c, GLenum target, GLenum pname, const float* v, const GLint* borderWords) {
   if (!beginStateChange(c)) return;
   int ti = targetIndex(target);
-  if (ti < 0 || isProxy(target) || (ti == kTexCube && target != GL_TEXTURE_CUBE_MAP)) return setError(c, GL_INVALID_ENUM);
+  // Buffer textures have no sampling parameters (GL 3.1 section 3.8.5).
+  if (ti < 0 || ti == kTexBuffer || isProxy(target) || (ti == kTexCube && target != GL_TEXTURE_CUBE_MAP))
+    return setError(c, GL_INVALID_ENUM);
   TextureObject& t = *boundTexture(c, target);
   glint::SamplerState s = t.sampler;
   GLenum e = enumFromFloat(v[0]);
   switch (pname) {
     case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R: {
-      // GL 3.2 core removed GL_CLAMP.
+      // GL 3.2 core removed GL_CLAMP; rectangle textures do not repeat (ARB_texture_rectangle).
       glint::Wrap* w = pname == GL_TEXTURE_WRAP_S ? &s.wrapS : pname == GL_TEXTURE_WRAP_T ? &s.wrapT : &s.wrapR;
       if ((e == GL_CLAMP && shaderState(c).coreMajor != 0) || !wrapOf(e, w)) return setError(c, GL_INVALID_ENUM);
+      if (ti == kTexRect && (*w == glint::Wrap::Repeat || *w == glint::Wrap::MirroredRepeat))
+        return setError(c, GL_INVALID_ENUM);
       break;
     }
-    case GL_TEXTURE_MIN_FILTER: if (!filterOf(e, true, &s.minFilter)) return setError(c, GL_INVALID_ENUM); break;
+    case GL_TEXTURE_MIN_FILTER:
+      if (!filterOf(e, true, &s.minFilter)) return setError(c, GL_INVALID_ENUM);
+      // A rectangle texture has no mipmaps to filter between.
+      if (ti == kTexRect && s.minFilter != glint::Filter::Nearest && s.minFilter != glint::Filter::Linear)
+        return setError(c, GL_INVALID_ENUM);
+      break;
     case GL_TEXTURE_MAG_FILTER: if (!filterOf(e, false, &s.magFilter)) return setError(c, GL_INVALID_ENUM); break;
     case GL_TEXTURE_BORDER_COLOR:
       if (borderWords) {
@@ -862,6 +895,7 @@ void texParameter(GlContext& c, GLenum target, GLenum pname, const float* v, con
     case GL_TEXTURE_MAX_LOD: s.maxLod = v[0]; break;
     case GL_TEXTURE_BASE_LEVEL:
       if (!(v[0] >= 0.0f)) return setError(c, GL_INVALID_VALUE);
+      if (ti == kTexRect && v[0] != 0.0f) return setError(c, GL_INVALID_OPERATION);
       s.baseLevel = int(std::min(v[0], 1073741824.0f));
       break;
     case GL_TEXTURE_MAX_LEVEL:
@@ -944,7 +978,8 @@ int getTexParameter(GlContext& c, GLenum target, GLenum pname, double* out, bool
   *color = false;
   if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION), 0;
   int ti = targetIndex(target);
-  if (ti < 0 || isProxy(target) || (ti == kTexCube && target != GL_TEXTURE_CUBE_MAP)) return setError(c, GL_INVALID_ENUM), 0;
+  if (ti < 0 || ti == kTexBuffer || isProxy(target) || (ti == kTexCube && target != GL_TEXTURE_CUBE_MAP))
+    return setError(c, GL_INVALID_ENUM), 0;
   const TextureObject& t = *boundTexture(c, target);
   const glint::SamplerState& s = t.sampler;
   switch (pname) {
@@ -1054,7 +1089,24 @@ GLINT_GL_API void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level
     if (ti < 0 || target == GL_TEXTURE_CUBE_MAP) return setError(c, GL_INVALID_ENUM);
     if (level < 0 || level >= maxLevelsFor(ti)) return setError(c, GL_INVALID_VALUE);
     const TextureObject& t = *boundTexture(c, target);
-    const TextureLevelInfo& info = t.levels[faceOf(target)][level];
+    TextureLevelInfo bufferInfo;
+    if (ti == kTexBuffer) {
+      // GL 4.3 section 8.11: a buffer texture's one level is its texels in the buffer.
+      switch (pname) {
+        case GL_TEXTURE_BUFFER_DATA_STORE_BINDING: *params = t.buffer.buffer ? GLint(t.buffer.buffer->name) : 0; return;
+        case GL_TEXTURE_BUFFER_OFFSET: *params = GLint(t.buffer.offset); return;
+        case GL_TEXTURE_BUFFER_SIZE:
+          *params = GLint(t.buffer.ranged ? t.buffer.size : t.buffer.buffer ? int64_t(t.buffer.buffer->data.size()) : 0);
+          return;
+        default: break;
+      }
+      bufferInfo.internalFormat = t.buffer.internalFormat;
+      if (t.buffer.buffer) {
+        bufferInfo.width = int(t.texture.bufferView().texelCount());
+        bufferInfo.height = bufferInfo.depth = 1;
+      }
+    }
+    const TextureLevelInfo& info = ti == kTexBuffer ? bufferInfo : t.levels[faceOf(target)][level];
     GLenum base = baseInternalFormat(info.internalFormat);
     bool present = info.width > 0;
     auto bits = [&](bool has, int n) { return present && has ? n : 0; };

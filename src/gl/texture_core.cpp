@@ -252,7 +252,9 @@ GLINT_GL_API void GLAPIENTRY glGetSamplerParameterIuiv(GLuint sampler, GLenum pn
 GLINT_GL_API void GLAPIENTRY glGenerateMipmap(GLenum target) {
   immediate([&](GlContext& c) {
     if (!beginStateChange(c)) return;
-    if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_3D && target != GL_TEXTURE_CUBE_MAP)
+    // Arrays filter each layer (GL 3.0); rectangle and buffer textures have no mipmaps.
+    if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_3D && target != GL_TEXTURE_CUBE_MAP &&
+        target != GL_TEXTURE_1D_ARRAY && target != GL_TEXTURE_2D_ARRAY)
       return setError(c, GL_INVALID_ENUM);
     TextureObject* t = boundTexture(c, target);
     const int base = t->sampler.baseLevel;
@@ -298,20 +300,27 @@ void texStorage(GlContext& c, int dims, GLenum target, GLsizei levels, GLenum in
                 GLsizei d) {
   if (!beginStateChange(c)) return;
   const bool targetOk = (dims == 1 && target == GL_TEXTURE_1D) ||
-                        (dims == 2 && (target == GL_TEXTURE_2D || target == GL_TEXTURE_CUBE_MAP)) ||
-                        (dims == 3 && target == GL_TEXTURE_3D);
+                        (dims == 2 && (target == GL_TEXTURE_2D || target == GL_TEXTURE_CUBE_MAP ||
+                                       target == GL_TEXTURE_1D_ARRAY || target == GL_TEXTURE_RECTANGLE)) ||
+                        (dims == 3 && (target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY));
   if (!targetOk) return setError(c, GL_INVALID_ENUM);
   if (!isSizedInternalFormat(internalFormat)) return setError(c, GL_INVALID_ENUM);
   if (levels < 1 || w < 1 || h < 1 || d < 1) return setError(c, GL_INVALID_VALUE);
   if (target == GL_TEXTURE_CUBE_MAP && w != h) return setError(c, GL_INVALID_VALUE);
   const GLenum base = baseInternalFormat(internalFormat);
-  if ((base == GL_DEPTH_COMPONENT || base == GL_DEPTH_STENCIL) && dims == 3) return setError(c, GL_INVALID_OPERATION);
-  int largest = std::max(w, dims >= 2 ? h : 1);
-  if (dims == 3) largest = std::max(largest, d);
-  const int maxSize = dims == 3 ? 1 << (kMax3DTextureLevels - 1) : kMaxTextureSize;
+  if ((base == GL_DEPTH_COMPONENT || base == GL_DEPTH_STENCIL) && target == GL_TEXTURE_3D)
+    return setError(c, GL_INVALID_OPERATION);
+  // Array layers (height of 1D arrays, depth of 2D arrays) neither shrink nor count for the chain.
+  const bool layersInH = target == GL_TEXTURE_1D_ARRAY, layersInD = target == GL_TEXTURE_2D_ARRAY;
+  if ((layersInH && h > kMaxArrayTextureLayers) || (layersInD && d > kMaxArrayTextureLayers))
+    return setError(c, GL_INVALID_VALUE);
+  int largest = std::max(w, dims >= 2 && !layersInH ? h : 1);
+  if (dims == 3 && !layersInD) largest = std::max(largest, d);
+  const int maxSize = target == GL_TEXTURE_3D ? 1 << (kMax3DTextureLevels - 1) : kMaxTextureSize;
   if (largest > maxSize) return setError(c, GL_INVALID_VALUE);
   int fullChain = 1;
   while ((largest >> fullChain) > 0) ++fullChain;
+  if (target == GL_TEXTURE_RECTANGLE) fullChain = 1;
   if (levels > fullChain) return setError(c, GL_INVALID_OPERATION);
   TextureObject* t = boundTexture(c, target);
   if (t->name == 0 || t->core.immutable) return setError(c, GL_INVALID_OPERATION);
@@ -320,7 +329,9 @@ void texStorage(GlContext& c, int dims, GLenum target, GLsizei levels, GLenum in
   const glint::Format format = core ? core->storage : textureImageFormat(internalFormat);
   for (int f = 0; f < t->texture.faceCount(); ++f)
     for (int l = 0; l < levels; ++l) {
-      const int lw = std::max(1, w >> l), lh = dims >= 2 ? std::max(1, h >> l) : 1, ld = dims == 3 ? std::max(1, d >> l) : 1;
+      const int lw = std::max(1, w >> l);
+      const int lh = layersInH ? h : dims >= 2 ? std::max(1, h >> l) : 1;
+      const int ld = layersInD ? d : dims == 3 ? std::max(1, d >> l) : 1;
       glint::Image img(format, lw, lh, ld);
       std::memset(img.data(), 0, img.sizeBytes());
       if (core && core->storage == glint::Format::RGBA8) {

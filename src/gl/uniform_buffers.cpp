@@ -27,6 +27,7 @@ std::shared_ptr<BufferObject>* extraBufferBinding(GlContext& c, GLenum target) {
     case GL_COPY_READ_BUFFER: return &b.copyReadBuffer;
     case GL_COPY_WRITE_BUFFER: return &b.copyWriteBuffer;
     case GL_TRANSFORM_FEEDBACK_BUFFER: return &b.transformFeedbackBuffer;
+    case GL_TEXTURE_BUFFER: return &b.textureBuffer;
     default: return nullptr;
   }
 }
@@ -34,7 +35,8 @@ std::shared_ptr<BufferObject>* extraBufferBinding(GlContext& c, GLenum target) {
 void unbindDeletedBuffer(GlContext& c, const BufferObject* buffer) {
   if (!c.bufferPrivate) return;
   BufferState& b = bufferState(c);
-  for (std::shared_ptr<BufferObject>* p : {&b.uniformBuffer, &b.copyReadBuffer, &b.copyWriteBuffer, &b.transformFeedbackBuffer})
+  for (std::shared_ptr<BufferObject>* p :
+       {&b.uniformBuffer, &b.copyReadBuffer, &b.copyWriteBuffer, &b.transformFeedbackBuffer, &b.textureBuffer})
     if (p->get() == buffer) p->reset();
   for (IndexedBufferBinding& i : b.uniform)
     if (i.buffer.get() == buffer) i = IndexedBufferBinding{};

@@ -136,7 +136,17 @@ void invert4(const float* m, float* out) {
   for (int i = 0; i < 16; ++i) out[i] = inv[i] * s;
 }
 
-int coordinateCount(TextureType t) { return t == TextureType::k1D ? 1 : t == TextureType::k2D ? 2 : 3; }
+// Coordinates a lookup takes before projection / reference: an array texture's layer included.
+int coordinateCount(TextureType t) {
+  switch (t) {
+    case TextureType::k1D:
+    case TextureType::kBuffer: return 1;
+    case TextureType::k2D:
+    case TextureType::k1DArray:
+    case TextureType::kRect: return 2;
+    default: return 3;
+  }
+}
 
 // Register g of block k in a file laid out [register][block] with `stride` blocks per register.
 struct BlockRegs {
@@ -149,6 +159,17 @@ void runTexture(const TextureOp& t, const BlockRegs& r, const SlotBinding& b, Fl
   Vec4v out(Float(0.0f), Float(0.0f), Float(0.0f), Float(1.0f));
   const Texture* tex = b.texture;
   const int n = coordinateCount(t.dim);
+  if (t.dim == TextureType::kBuffer) {
+    // Buffer textures (GL 3.1 section 3.8.1): texelFetch by index and textureSize in texels.
+    if (tex && tex->type() == TextureType::kBuffer) {
+      if (t.kind == TextureKind::Size)
+        out.x = asFloat(Int(int32_t(tex->bufferView().texelCount())));
+      else if (t.kind == TextureKind::Fetch && t.coordCount > 0)
+        out = fetchBuffer(tex->bufferView(), asInt(r[t.coords[0]]));
+    }
+    for (int i = 0; i < t.resultCount && i < 4; ++i) result[i] = out[i];
+    return;
+  }
   if (t.kind == TextureKind::Size) {
     Int w(0), h(0), d(0);
     if (tex) {
@@ -175,7 +196,13 @@ void runTexture(const TextureOp& t, const BlockRegs& r, const SlotBinding& b, Fl
       for (int i = 0; i < simd::kLanes; ++i) {
         level[i] = std::clamp(b.sampler.baseLevel + lod[i], 0, tex->levelCount() - 1);
         const int size[3] = {tex->width(level[i]), tex->height(level[i]), tex->depth(level[i])};
-        for (int k = 0; k < n; ++k) c[k].set(i, (float(asInt(c[k])[i]) + 0.5f) / float(size[k]));
+        // Texel centres: normalized, except rectangle coordinates (texels already) and array
+        // layers (integers the sampler rounds; out-of-range layers clamp as for texture()).
+        for (int k = 0; k < n; ++k) {
+          const float texel = float(asInt(c[k])[i]);
+          const bool layer = (t.dim == TextureType::k1DArray && k == 1) || (t.dim == TextureType::k2DArray && k == 2);
+          c[k].set(i, layer ? texel : t.dim == TextureType::kRect ? texel + 0.5f : (texel + 0.5f) / float(size[k]));
+        }
       }
       if (!tex->isComplete(b.sampler)) {
         out = sample(*tex, b.sampler, c);

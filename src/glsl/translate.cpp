@@ -385,13 +385,15 @@ class Translator {
     SamplerVar s;
     s.name = name;
     switch (image.dim) {
-      case spv::Dim1D: s.dim = TextureType::k1D; break;
-      case spv::Dim2D: case spv::DimRect: s.dim = TextureType::k2D; break;
+      case spv::Dim1D: s.dim = image.arrayed ? TextureType::k1DArray : TextureType::k1D; break;
+      case spv::Dim2D: s.dim = image.arrayed ? TextureType::k2DArray : TextureType::k2D; break;
+      case spv::DimRect: s.dim = TextureType::kRect; break;
       case spv::Dim3D: s.dim = TextureType::k3D; break;
       case spv::DimCube: s.dim = TextureType::kCube; break;
+      case spv::DimBuffer: s.dim = TextureType::kBuffer; break;
       default: fail("sampler dimension " + std::to_string(int(image.dim)));
     }
-    if (image.arrayed) fail("array textures");
+    if (image.arrayed && image.dim != spv::Dim1D && image.dim != spv::Dim2D) fail("cube map arrays");
     if (image.multisampled) fail("multisample textures");
     s.shadow = image.depth;
     s.unit = binding < 0 ? 0 : binding;

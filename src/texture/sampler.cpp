@@ -264,7 +264,20 @@ struct Request {
   bool compare;
   bool rgba8;  // a 2D (or cube face) RGBA8 texture without depth comparison: see sampleRgba8
   Float reference;
+  // Array textures: the layer each lane reads, as a byte offset into the level (layerTexels
+  // texels per layer times the layer).
+  bool arrayed;
+  Int layer;
 };
+
+// Array textures (GL 3.3 section 3.8.10): each lane reads layer clamp(floor(r + 1/2), 0, d - 1)
+// of the level, whose texels start at layer * (texels per layer); the lane pointers step there.
+void addLayerOffsets(const Request& q, const Image& level, LaneLevels& L) {
+  const size_t perLayer = size_t(level.width()) * (q.texture->type() == TextureType::k2DArray ? size_t(level.height()) : 1u) *
+                          size_t(bytesPerTexel(level.format()));
+  const Int layer = texel::clampInt(q.layer, Int(0), Int(q.texture->layers(0) - 1));
+  for (int lane = 0; lane < kLanes; ++lane) L.base[lane] += size_t(layer[lane]) * perLayer;
+}
 
 template <Format F, bool Uniform, bool Compare>
 Vec4v filterAs(const Request& q, const LaneLevels& levels, bool linear) {
@@ -468,6 +481,11 @@ Vec4v sampleLevel(const Request& q, int level, bool linear) {
   L.h = first.height();
   L.d = first.depth();
   setSizes(L);
+  if (q.arrayed) {
+    for (int lane = 0; lane < kLanes; ++lane) L.base[lane] = first.data();
+    addLayerOffsets(q, first, L);
+    return filterLevels(q, L, false, linear);
+  }
   if (q.singleFace >= 0) {
     L.base[0] = first.data();
     return filterLevels(q, L, true, linear);
@@ -495,6 +513,13 @@ Vec4v sampleLevels(const Request& q, Int level, bool linear) {
     L.w.set(lane, img.width());
     L.h.set(lane, img.height());
     L.d.set(lane, img.depth());
+    if (q.arrayed) {
+      // One lane's layer offset in its own level.
+      LaneLevels one;
+      for (int k = 0; k < kLanes; ++k) one.base[k] = img.data();
+      addLayerOffsets(q, img, one);
+      L.base[lane] = one.base[lane];
+    }
   }
   setSizes(L);
   return filterLevels(q, L, false, linear);
@@ -612,7 +637,9 @@ Float faceCoordinate(Float c, Float ma) {
 
 int dimensionsOf(TextureType type) {
   switch (type) {
-    case TextureType::k1D: return 1;
+    case TextureType::k1D:
+    case TextureType::k1DArray:
+    case TextureType::kBuffer: return 1;
     case TextureType::k3D: return 3;
     default: return 2;
   }
@@ -629,6 +656,8 @@ GLINT_TEXEL_INLINE Request makeRequest(const Texture& tex, const SamplerState& S
   q.singleFace = 0;
   q.compare = false;
   q.reference = Float(0.0f);
+  q.arrayed = false;
+  q.layer = Int(0);
   if (tex.type() == TextureType::kCube) {
     CubeFaceCoords fc = selectCubeFace(coords);
     q.s = texel::sanitize(fc.s);
@@ -648,8 +677,22 @@ GLINT_TEXEL_INLINE Request makeRequest(const Texture& tex, const SamplerState& S
     q.r = texel::sanitize(coords.z);
     q.wraps = {S.wrapS, S.wrapT, S.wrapR};
   }
-  q.rgba8 = tex.format() == Format::RGBA8 && q.dims == 2;
-  if (S.compareEnabled && isDepthFormat(tex.format()) && q.dims <= 2 && tex.type() != TextureType::kCube) {
+  if (isArrayTexture(tex.type())) {
+    // The layer coordinate (t of 1D arrays, r of 2D arrays) is not filtered: it picks one layer.
+    Float& layer = tex.type() == TextureType::k1DArray ? q.t : q.r;
+    q.arrayed = true;
+    q.layer = texel::floorToInt(layer + 0.5f);
+    layer = Float(0.0f);
+  } else if (tex.type() == TextureType::kRect) {
+    // Rectangle textures take texel coordinates (ARB_texture_rectangle); in normalized terms the
+    // wraps and filters of the 2D path then apply unchanged (CLAMP clamps to [0, w] and so on).
+    const Image& level = tex.level(0);
+    q.s = q.s * (1.0f / float(level.width()));
+    q.t = q.t * (1.0f / float(level.height()));
+  }
+  q.rgba8 = tex.format() == Format::RGBA8 && q.dims == 2 && !q.arrayed;
+  if (S.compareEnabled && isDepthFormat(tex.format()) && q.dims <= 2 && tex.type() != TextureType::kCube &&
+      !q.arrayed) {
     q.compare = true;
     // Fixed-function shadow lookups compare the r coordinate, clamped to [0, 1] like the depth.
     q.reference = simd::clamp(coords.z, Float(0.0f), Float(1.0f));
@@ -930,6 +973,12 @@ Vec4v sampleGradBody(const Texture& texture, const SamplerState& sampler, const 
     Float inv = simd::select(simd::greaterThan(p.ma, Float(0.0f)), Float(0.5f) / (p.ma * p.ma), Float(0.0f));
     dx = {(px.sc * p.ma - p.sc * px.ma) * inv, (px.tc * p.ma - p.tc * px.ma) * inv, Float(0.0f)};
     dy = {(py.sc * p.ma - p.sc * py.ma) * inv, (py.tc * p.ma - p.tc * py.ma) * inv, Float(0.0f)};
+  }
+  if (texture.type() == TextureType::kRect) {
+    // Derivatives of texel coordinates, in the normalized terms makeRequest uses.
+    const float iw = 1.0f / float(texture.width(0)), ih = 1.0f / float(texture.height(0));
+    dx = {dx.x * iw, dx.y * ih, Float(0.0f)};
+    dy = {dy.x * iw, dy.y * ih, Float(0.0f)};
   }
   Float lambda(0.0f);
   if (needsLambda(sampler)) {

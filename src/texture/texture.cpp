@@ -11,16 +11,23 @@ namespace glint {
 
 namespace {
 
-// The dimensions a texture type uses: 1D textures ignore height and depth, 2D and cube maps depth.
+// The dimensions a texture type filters and halves in mip chains: 1D textures ignore height and
+// depth, 2D and cube maps depth; array textures' layers are not a filtered dimension (GL 3.3
+// section 3.8.14: every level of an array texture has all the layers).
 int usedDimensions(TextureType type) {
   switch (type) {
-    case TextureType::k1D: return 1;
+    case TextureType::k1D:
+    case TextureType::k1DArray:
+    case TextureType::kBuffer: return 1;
     case TextureType::k3D: return 3;
     case TextureType::k2D:
+    case TextureType::k2DArray:
+    case TextureType::kRect:
     case TextureType::kCube: return 2;
   }
   return 2;
 }
+
 
 // floor(log2(n)) for n >= 1.
 int floorLog2(int n) {
@@ -34,6 +41,13 @@ int floorLog2(int n) {
 
 int halve(int n) { return std::max(1, n / 2); }
 
+// The size of the level below one of (w, h, d): used dimensions halve, array layers stay.
+void halveLevel(TextureType type, int& w, int& h, int& d) {
+  w = halve(w);
+  if (type != TextureType::k1DArray) h = halve(h);
+  if (type != TextureType::k2DArray) d = halve(d);
+}
+
 int largestDimension(const Image& image, TextureType type) {
   int dims = usedDimensions(type);
   int m = image.width();
@@ -44,11 +58,13 @@ int largestDimension(const Image& image, TextureType type) {
 
 // One level of the box filter: every destination texel averages the 2 (per halved dimension)
 // source texels 2x, 2x+1 (a dimension of 1 stays 1 and reuses its only texel; an odd dimension
-// drops its last texel, as floor(n/2) implies). Integer formats round to nearest.
+// drops its last texel, as floor(n/2) implies; a dimension the destination keeps, an array's
+// layers, maps texel to texel). Integer formats round to nearest.
 void boxFilter(const Image& src, Image& dst) {
   const Format format = src.format();
   const int bpp = bytesPerTexel(format);
-  const int sx = src.width() > 1 ? 2 : 1, sy = src.height() > 1 ? 2 : 1, sz = src.depth() > 1 ? 2 : 1;
+  const int sx = src.width() > dst.width() ? 2 : 1, sy = src.height() > dst.height() ? 2 : 1;
+  const int sz = src.depth() > dst.depth() ? 2 : 1;
   const int taps = sx * sy * sz;
   for (int z = 0; z < dst.depth(); ++z)
     for (int y = 0; y < dst.height(); ++y)
@@ -115,8 +131,10 @@ void boxFilter(const Image& src, Image& dst) {
 
 Texture::Texture(TextureType type, Format format, int width, int height, int depth, int levels) : type_(type) {
   const int dims = usedDimensions(type);
-  if (dims < 2) height = 1;
-  if (dims < 3) depth = 1;
+  if (dims < 2 && type != TextureType::k1DArray) height = 1;
+  if (dims < 3 && type != TextureType::k2DArray) depth = 1;
+  if (type == TextureType::kBuffer) return;
+  if (type == TextureType::kRect) levels = 1;
   if (levels <= 0) {
     int m = std::max(width, dims >= 2 ? height : 1);
     if (dims >= 3) m = std::max(m, depth);
@@ -126,9 +144,7 @@ Texture::Texture(TextureType type, Format format, int width, int height, int dep
     int w = width, h = height, d = depth;
     for (int l = 0; l < levels; ++l) {
       faces_[f].emplace_back(format, w, h, d);
-      w = halve(w);
-      h = halve(h);
-      d = halve(d);
+      halveLevel(type, w, h, d);
     }
   }
   touch();
@@ -144,6 +160,11 @@ int Texture::height(int level) const {
 }
 int Texture::depth(int level) const {
   return level >= 0 && level < levelCount() ? faces_[0][level].depth() : 0;
+}
+int Texture::layers(int level) const {
+  if (type_ == TextureType::k1DArray) return height(level);
+  if (type_ == TextureType::k2DArray) return depth(level);
+  return 1;
 }
 
 void Texture::setLevel(int level, int face, Image image) {
@@ -162,7 +183,9 @@ void Texture::generateMipmaps(int base) {
     int level = base;
     while (largestDimension(faces_[f][level], type_) > 1) {
       const Image& src = faces_[f][level];
-      Image dst(src.format(), halve(src.width()), halve(src.height()), halve(src.depth()));
+      int w = src.width(), h = src.height(), d = src.depth();
+      halveLevel(type_, w, h, d);
+      Image dst(src.format(), w, h, d);
       boxFilter(src, dst);
       ++level;
       if (level >= int(faces_[f].size()))
@@ -207,6 +230,9 @@ void Texture::updateChains() {
     if (b.format() != a.format() || b.width() != halve(a.width())) return false;
     if (dims >= 2 && b.height() != halve(a.height())) return false;
     if (dims >= 3 && b.depth() != halve(a.depth())) return false;
+    // Every level of an array texture has the same layers.
+    if (type_ == TextureType::k1DArray && b.height() != a.height()) return false;
+    if (type_ == TextureType::k2DArray && b.depth() != a.depth()) return false;
     return true;
   };
   for (int l = count - 1; l >= 0; --l) {
@@ -217,6 +243,7 @@ void Texture::updateChains() {
 
 int Texture::topLevel(const SamplerState& sampler) const {
   const int base = sampler.baseLevel;
+  if (type_ == TextureType::kRect) return base;
   if (base < 0 || size_t(base) >= lastLevel_.size()) return base;
   return std::min(lastLevel_[base], sampler.maxLevel);
 }
@@ -225,7 +252,9 @@ bool Texture::isComplete(const SamplerState& sampler) const {
   const int base = sampler.baseLevel;
   if (base < 0 || base >= levelCount() || base > sampler.maxLevel) return false;
   if (size_t(base) >= chainEnd_.size() || chainEnd_[base] < 0) return false;
-  const bool mipmapped = sampler.minFilter != Filter::Nearest && sampler.minFilter != Filter::Linear;
+  // Rectangle textures have only level 0 and are never mipmapped (ARB_texture_rectangle).
+  const bool mipmapped =
+      type_ != TextureType::kRect && sampler.minFilter != Filter::Nearest && sampler.minFilter != Filter::Linear;
   if (format_ == Format::RGBA32I &&
       (sampler.magFilter != Filter::Nearest ||
        (sampler.minFilter != Filter::Nearest && sampler.minFilter != Filter::NearestMipmapNearest)))
