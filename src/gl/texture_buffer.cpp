@@ -122,7 +122,9 @@ void texBuffer(GlContext& c, GLenum target, GLenum internalFormat, GLuint buffer
     if (it == c.shared->buffers.end() || !it->second) return setError(c, GL_INVALID_OPERATION);
     object = it->second;
     if (ranged) {
-      if (offset < 0 || size <= 0 || offset + size > int64_t(object->data.size()))
+      // Compared without offset + size, which could overflow for hostile values.
+      const int64_t bytes = int64_t(object->data.size());
+      if (offset < 0 || size <= 0 || offset > bytes || size > bytes - offset)
         return setError(c, GL_INVALID_VALUE);
       if (offset % kTextureBufferOffsetAlignment != 0) return setError(c, GL_INVALID_VALUE);
     }

@@ -273,9 +273,12 @@ struct Request {
 // Array textures (GL 3.3 section 3.8.10): each lane reads layer clamp(floor(r + 1/2), 0, d - 1)
 // of the level, whose texels start at layer * (texels per layer); the lane pointers step there.
 void addLayerOffsets(const Request& q, const Image& level, LaneLevels& L) {
-  const size_t perLayer = size_t(level.width()) * (q.texture->type() == TextureType::k2DArray ? size_t(level.height()) : 1u) *
-                          size_t(bytesPerTexel(level.format()));
-  const Int layer = texel::clampInt(q.layer, Int(0), Int(q.texture->layers(0) - 1));
+  const bool slices = q.texture->type() == TextureType::k2DArray;
+  const size_t perLayer =
+      size_t(level.width()) * (slices ? size_t(level.height()) : 1u) * size_t(bytesPerTexel(level.format()));
+  // The level's own layer count (every level of a complete array texture has the same).
+  const int layers = slices ? level.depth() : level.height();
+  const Int layer = texel::clampInt(q.layer, Int(0), Int(std::max(layers - 1, 0)));
   for (int lane = 0; lane < kLanes; ++lane) L.base[lane] += size_t(layer[lane]) * perLayer;
 }
 
