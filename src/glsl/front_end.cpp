@@ -84,10 +84,25 @@ bool parseStage(glslang::TShader& shader, std::string_view original, const char*
   return ok;
 }
 
-bool optimize(std::vector<uint32_t>& spirv, std::string& log) {
-  // Desktop GLSL without a SPIR-V target leaves the header's version word at 0; the tree uses
-  // nothing beyond SPIR-V 1.0.
-  spirv[1] = 0x00010000u;
+// Sets the Unroll hint on every loop that does not ask for DontUnroll (SPIR-V 1.0 section
+// 3.23, Loop Control); returns whether there was one to hint. SPIRV-Tools' full unroller, in its
+// performance passes, unrolls only hinted loops, and only those with a constant trip count.
+bool hintLoopUnroll(std::vector<uint32_t>& spirv) {
+  constexpr uint32_t kOpLoopMerge = 246, kUnroll = 0x1, kDontUnroll = 0x2;
+  bool any = false;
+  for (size_t i = 5; i < spirv.size();) {
+    const uint32_t words = spirv[i] >> 16;
+    if (words == 0) break;
+    if ((spirv[i] & 0xffffu) == kOpLoopMerge && words >= 4 && i + 3 < spirv.size() && !(spirv[i + 3] & kDontUnroll)) {
+      spirv[i + 3] |= kUnroll;
+      any = true;
+    }
+    i += words;
+  }
+  return any;
+}
+
+bool runOptimizer(const std::vector<uint32_t>& spirv, std::vector<uint32_t>& out, std::string& log) {
   spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
   std::string messages;
   optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
@@ -99,11 +114,29 @@ bool optimize(std::vector<uint32_t>& spirv, std::string& log) {
   // what it needs itself.
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);
-  std::vector<uint32_t> out;
   if (!optimizer.Run(spirv.data(), spirv.size(), &out, options)) {
     log += messages.empty() ? std::string("optimizer: failed\n") : messages;
     return false;
   }
+  return true;
+}
+
+bool optimize(std::vector<uint32_t>& spirv, std::string& log) {
+  // Desktop GLSL without a SPIR-V target leaves the header's version word at 0; the tree uses
+  // nothing beyond SPIR-V 1.0.
+  spirv[1] = 0x00010000u;
+  std::vector<uint32_t> out;
+  if (!runOptimizer(spirv, out, log)) return false;
+  // Loops with a constant trip count are unrolled in full when the program stays small: the
+  // interpreter then pays no scheduler, phi copies or indexed reads per iteration, and the
+  // fusions work across the former iterations. A long loop would only grow the program (and
+  // its register file), so past kMaxGrowth times the rolled size the rolled program is kept.
+  constexpr size_t kMaxGrowth = 6, kMaxWords = 1u << 16;
+  std::vector<uint32_t> hinted = spirv, unrolled;
+  std::string ignored;
+  if (hintLoopUnroll(hinted) && runOptimizer(hinted, unrolled, ignored) && unrolled.size() <= kMaxGrowth * out.size() &&
+      unrolled.size() <= kMaxWords)
+    out = std::move(unrolled);
   spirv = std::move(out);
   return true;
 }
