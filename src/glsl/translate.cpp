@@ -121,6 +121,7 @@ std::string literalString(const uint32_t* w, uint32_t words) {
 uint32_t floatBits(float f) { return std::bit_cast<uint32_t>(f); }
 
 void fuseProducts(Executable& x);
+void reuseRegisters(Executable& x);
 
 class Translator {
  public:
@@ -138,6 +139,7 @@ class Translator {
     translateEntryPoint();
     x_.registerCount = nextReg_;
     fuseProducts(x_);
+    reuseRegisters(x_);
   }
 
  private:
@@ -1528,8 +1530,11 @@ class Translator {
 // computes the product first and rounds it, so results are bit-identical to the pair's.
 
 // Registers read by anything but an ordinary operand, or written by more than one place: never
-// fused. Ordinary operand reads are counted in `reads`, definitions in `writes`.
-void countRegisterUse(const Executable& x, std::vector<uint32_t>& reads, std::vector<uint32_t>& writes, std::vector<uint8_t>& pinned) {
+// fused. Ordinary operand reads are counted in `reads`, definitions in `writes`. With
+// `listOperands`, Dot's and Normalize's list entries count as ordinary reads (and Normalize's
+// results as writes) instead of being pinned: reuseRegisters renames them.
+void countRegisterUse(const Executable& x, std::vector<uint32_t>& reads, std::vector<uint32_t>& writes, std::vector<uint8_t>& pinned,
+                      bool listOperands = false) {
   const size_t n = x.registerCount;
   reads.assign(n, 0);
   writes.assign(n, 0);
@@ -1566,8 +1571,18 @@ void countRegisterUse(const Executable& x, std::vector<uint32_t>& reads, std::ve
         break;
       }
       case Op::Inverse4: for (int e = 0; e < 32; ++e) pin(x.lists[in.a + e]); break;
-      case Op::Dot: for (uint32_t e = 0; e < 2 * in.b; ++e) pin(x.lists[in.a + e]); ++writes[in.dst]; break;
-      case Op::Normalize: for (uint32_t e = 0; e < 2 * in.b; ++e) pin(x.lists[in.a + e]); break;
+      case Op::Dot:
+        for (uint32_t e = 0; e < 2 * in.b; ++e) listOperands ? read(x.lists[in.a + e]) : pin(x.lists[in.a + e]);
+        ++writes[in.dst];
+        break;
+      case Op::Normalize:
+        for (uint32_t e = 0; e < 2 * in.b; ++e) {
+          const Reg r = x.lists[in.a + e];
+          if (!listOperands) pin(r);
+          else if (e < in.b) read(r);
+          else if (r < n) ++writes[r];
+        }
+        break;
       case Op::EmitVertex: case Op::EndPrimitive: case Op::Barrier: break;
       default:
         read(in.a);
@@ -1643,6 +1658,115 @@ void fuseProducts(Executable& x) {
     b.end = newIndex[b.end];
   }
   x.code = std::move(code);
+}
+
+// ---- reusing the registers of temporaries ------------------------------------------------------
+// Every SPIR-V value has its own register, so a span's register file (registers x 16 blocks x
+// 32 bytes) outgrows the L1 cache once loops are unrolled. A temporary - written once, read only
+// later in the same basic block, not pinned - lives within one run of its block, so temporaries
+// share a pool of slots, reused from block to block and freed after their last read (the
+// smallest free slot first, so the touched part of the file stays small). A slot freed by an
+// instruction's operands is not handed to that instruction's own results, so no instruction
+// ever reads a register it writes that it did not before.
+
+// Calls read(reg&) for each register an instruction reads as a value and write(reg&) for each it
+// defines, except the operands countRegisterUse pins (regions, texture and Inverse4 operands).
+template <class Read, class Write>
+void visitOperands(Instr& in, std::vector<Reg>& lists, bool& listsDone, Read read, Write write) {
+  switch (in.op) {
+    case Op::Gather: read(in.a); write(in.dst); break;
+    case Op::Scatter: read(in.a); break;
+    case Op::Texture: case Op::Inverse4: case Op::EmitVertex: case Op::EndPrimitive: case Op::Barrier: break;
+    case Op::Dot:
+      if (!listsDone)
+        for (uint32_t e = 0; e < 2 * in.b; ++e) read(lists[in.a + e]);
+      write(in.dst);
+      break;
+    case Op::Normalize:
+      if (!listsDone) {
+        for (uint32_t e = 0; e < in.b; ++e) read(lists[in.a + e]);
+        for (uint32_t e = 0; e < in.b; ++e) write(lists[in.a + in.b + e]);
+      }
+      break;
+    default:
+      read(in.a);
+      read(in.b);
+      read(in.c);
+      write(in.dst);
+      break;
+  }
+}
+
+void reuseRegisters(Executable& x) {
+  for (const Instr& in : x.code)
+    if (in.op == Op::EmitVertex || in.op == Op::Barrier) return;  // they read the whole file
+  const size_t n = x.registerCount;
+  std::vector<uint32_t> reads, writes;
+  std::vector<uint8_t> pinned;
+  countRegisterUse(x, reads, writes, pinned, true);
+  // Where each register is defined and last read (instruction indices), and whether every read
+  // follows the definition in the same block.
+  constexpr uint32_t kNowhere = 0xffffffffu;
+  std::vector<uint32_t> blockOf(x.code.size(), kNowhere), defAt(n, kNowhere), lastRead(n, kNowhere);
+  std::vector<uint8_t> local(n, 1);
+  for (size_t b = 0; b < x.blocks.size(); ++b)
+    for (uint32_t pc = x.blocks[b].begin; pc < x.blocks[b].end; ++pc) blockOf[pc] = uint32_t(b);
+  for (uint32_t pc = 0; pc < x.code.size(); ++pc) {
+    Instr in = x.code[pc];
+    bool listsDone = false;
+    visitOperands(
+        in, x.lists, listsDone,
+        [&](Reg& r) {
+          if (r >= n) return;
+          if (defAt[r] == kNowhere || blockOf[defAt[r]] != blockOf[pc] || defAt[r] >= pc) local[r] = 0;
+          lastRead[r] = pc;
+        },
+        [&](Reg& r) {
+          if (r < n) defAt[r] = pc;
+        });
+  }
+  auto temporary = [&](Reg r) {
+    return r < n && !pinned[r] && writes[r] == 1 && local[r] && defAt[r] != kNowhere && blockOf[defAt[r]] != kNowhere;
+  };
+  // Slots are temporaries' own registers; all of them are free at the start of every block.
+  std::vector<Reg> rename(n);
+  for (size_t r = 0; r < n; ++r) rename[r] = Reg(r);
+  std::vector<Reg> slots;
+  for (const Block& b : x.blocks) {
+    std::set<Reg> free(slots.begin(), slots.end());
+    for (uint32_t pc = b.begin; pc < b.end; ++pc) {
+      Instr in = x.code[pc];
+      bool listsDone = false;
+      std::vector<Reg> released;
+      visitOperands(
+          in, x.lists, listsDone,
+          [&](Reg& r) {
+            if (temporary(r) && lastRead[r] == pc) released.push_back(rename[r]);
+          },
+          [&](Reg& r) {
+            if (!temporary(r) || defAt[r] != pc) return;
+            if (free.empty()) {
+              slots.push_back(r);
+            } else {
+              rename[r] = *free.begin();
+              free.erase(free.begin());
+            }
+            if (lastRead[r] == kNowhere) released.push_back(rename[r]);
+          });
+      free.insert(released.begin(), released.end());
+    }
+  }
+  // Every register field is renamed once (a list shared by two instructions only once).
+  std::vector<uint8_t> listRenamed(x.lists.size(), 0);
+  for (Instr& in : x.code) {
+    const bool isList = in.op == Op::Dot || in.op == Op::Normalize;
+    bool listsDone = isList && listRenamed[in.a];
+    auto apply = [&](Reg& r) {
+      if (r < n) r = rename[r];
+    };
+    visitOperands(in, x.lists, listsDone, apply, apply);
+    if (isList) listRenamed[in.a] = 1;
+  }
 }
 
 }  // namespace

@@ -3,12 +3,15 @@
 // instructions it replaces, a product with more readers is left alone, Sin / Cos keep their
 // accuracy and hand out-of-range lanes to the library, Floor / Fract are IEEE floor, and a
 // Gather's one-register path is taken only when every lane of every block of the span agrees.
+// Also the program-shaping passes: loops with a constant trip count are unrolled by the front
+// end (long ones stay loops), and temporaries share registers without changing any result.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -234,6 +237,112 @@ TEST(GlslFusedOps, GatherReadsOneRegisterOnlyWhenEveryBlockAgrees) {
         const int element = odd && k == 13 && lane == 5 ? 0 : 2;
         EXPECT_EQ(r[1 * stride + k][lane], float(uint32_t(element) * 100 + k)) << "odd " << odd << " block " << k << " lane " << lane;
       }
+  }
+}
+
+float inputLane(int lane, int c) { return float(int(lane * 7 + c * 3) % 11) * 0.731f - 2.9f + float(c) * 0.137f; }
+
+TEST(GlslFusedOps, ConstantTripLoopsUnrollAndLongLoopsStayLoops) {
+  const glsl::Executable x = translateFragment(R"(#version 400 core
+in vec4 v;
+out vec4 c;
+void main() {
+  precise float s = 0.0;
+  for (int i = 0; i < 3; ++i) s = s * v.x + v[i];
+  c = vec4(s, 0.0, 0.0, 1.0);
+}
+)");
+  EXPECT_EQ(x.blocks.size(), 1u);  // no loop left: one straight-line block
+  EXPECT_EQ(countOps(x, glsl::Op::Gather), 0u);
+  std::vector<Float> r = oneBlockFile(x);
+  const glsl::InterfaceVar* out = findVar(x.outputs, "c");
+  ASSERT_TRUE(out);
+  glsl::execute(x, r.data(), nullptr, Mask::all());
+  for (int lane = 0; lane < simd::kLanes; ++lane) {
+    volatile float s = 0.0f;
+    for (int i = 0; i < 3; ++i) {
+      volatile float p = s * inputLane(lane, 0);
+      s = p + inputLane(lane, i);
+    }
+    EXPECT_TRUE(sameBits(r[out->base][lane], s)) << "lane " << lane;
+  }
+
+  const glsl::Executable rolled = translateFragment(R"(#version 400 core
+in vec4 v;
+out vec4 c;
+void main() {
+  precise float s = 0.0;
+  for (int i = 0; i < 5000; ++i) s = s * 0.5 + v.x;
+  c = vec4(s, 0.0, 0.0, 1.0);
+}
+)");
+  EXPECT_GT(rolled.blocks.size(), 1u);
+  EXPECT_LT(rolled.code.size(), 100u);
+  std::vector<Float> q = oneBlockFile(rolled);
+  const glsl::InterfaceVar* rolledOut = findVar(rolled.outputs, "c");
+  ASSERT_TRUE(rolledOut);
+  glsl::execute(rolled, q.data(), nullptr, Mask::all());
+  for (int lane = 0; lane < simd::kLanes; ++lane) {
+    volatile float s = 0.0f;
+    for (int i = 0; i < 5000; ++i) {
+      volatile float p = s * 0.5f;
+      s = p + inputLane(lane, 0);
+    }
+    EXPECT_TRUE(sameBits(q[rolledOut->base][lane], s)) << "lane " << lane;
+  }
+}
+
+// Temporaries of a loop body and of both sides of a branch share registers; lanes leave the
+// loop after different trip counts, so the masked writes into reused registers are exercised.
+TEST(GlslFusedOps, TemporariesShareRegistersAndResultsStayExact) {
+  const glsl::Executable x = translateFragment(R"(#version 400 core
+in vec4 v;
+out vec4 c;
+void main() {
+  precise vec4 acc = vec4(0.0);
+  int n = int(v.w + 3.0);
+  for (int i = 0; i < n; ++i) {
+    precise vec4 t = v * float(i) + v.yzwx;
+    precise vec4 u = t * t - v;
+    acc += u * 0.25;
+  }
+  if (v.x > 0.0) acc = acc * v.y - v.z;
+  else acc = acc + v * v;
+  c = acc;
+}
+)");
+  std::set<glsl::Reg> written;
+  size_t writes = 0;
+  for (const glsl::Instr& in : x.code)
+    if (in.op != glsl::Op::Dot && in.op != glsl::Op::Normalize && in.dst != glsl::kNoReg) {
+      written.insert(in.dst);
+      ++writes;
+    }
+  EXPECT_LT(written.size(), writes) << "temporaries did not share registers";  // one register per value without the pass
+  std::vector<Float> r = oneBlockFile(x);
+  const glsl::InterfaceVar* out = findVar(x.outputs, "c");
+  ASSERT_TRUE(out);
+  glsl::execute(x, r.data(), nullptr, Mask::all());
+  for (int lane = 0; lane < simd::kLanes; ++lane) {
+    float v[4];
+    for (int i = 0; i < 4; ++i) v[i] = inputLane(lane, i);
+    volatile float acc[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const int n = int(v[3] + 3.0f);
+    for (int i = 0; i < n; ++i)
+      for (int e = 0; e < 4; ++e) {
+        volatile float p = v[e] * float(i);
+        volatile float t = p + v[(e + 1) % 4];
+        volatile float tt = t * t;
+        volatile float u = tt - v[e];
+        volatile float q = u * 0.25f;
+        acc[e] = acc[e] + q;
+      }
+    for (int e = 0; e < 4; ++e) {
+      volatile float p = v[0] > 0.0f ? acc[e] * v[1] : v[e] * v[e];
+      const float expected = v[0] > 0.0f ? p - v[2] : acc[e] + p;
+      EXPECT_TRUE(sameBits(r[out->base + glsl::Reg(e)][lane], expected))
+          << "lane " << lane << " component " << e << ": " << r[out->base + glsl::Reg(e)][lane] << " vs " << expected;
+    }
   }
 }
 
