@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <memory>
 #include <mutex>
+#include <unordered_map>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
@@ -102,6 +104,33 @@ bool hintLoopUnroll(std::vector<uint32_t>& spirv) {
   return any;
 }
 
+// Whether unrolling the loops of `rolled` (the optimized program without hints) stays cheap to
+// try: the unroller copies a loop body once per trip before glint can judge the size, so a long
+// or deeply nested loop would cost seconds of compile time only to be thrown away. A loop's trip
+// count is bounded here by the largest integer constant any integer comparison reads (a loop
+// without one has no constant trip count and is not unrolled), nested loops by that bound to
+// the power of the number of loops.
+bool unrollIsCheap(const std::vector<uint32_t>& rolled) {
+  constexpr uint32_t kOpConstant = 43, kOpLoopMerge = 246, kOpIEqual = 170, kOpSLessThanEqual = 179;
+  constexpr double kMaxCopies = 1024.0;
+  std::unordered_map<uint32_t, int64_t> constants;
+  int loops = 0;
+  int64_t bound = 1;
+  for (size_t i = 5; i < rolled.size();) {
+    const uint32_t words = rolled[i] >> 16, op = rolled[i] & 0xffffu;
+    if (words == 0 || i + words > rolled.size()) return false;
+    if (op == kOpConstant && words == 4) constants[rolled[i + 2]] = int32_t(rolled[i + 3]);
+    if (op == kOpLoopMerge) ++loops;
+    if (op >= kOpIEqual && op <= kOpSLessThanEqual && words == 5)
+      for (int k = 3; k < 5; ++k) {
+        auto it = constants.find(rolled[i + k]);
+        if (it != constants.end()) bound = std::max(bound, it->second < 0 ? -it->second : it->second);
+      }
+    i += words;
+  }
+  return std::pow(double(bound), double(loops)) <= kMaxCopies;
+}
+
 bool runOptimizer(const std::vector<uint32_t>& spirv, std::vector<uint32_t>& out, std::string& log) {
   spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
   std::string messages;
@@ -134,7 +163,7 @@ bool optimize(std::vector<uint32_t>& spirv, std::string& log) {
   constexpr size_t kMaxGrowth = 6, kMaxWords = 1u << 16;
   std::vector<uint32_t> hinted = spirv, unrolled;
   std::string ignored;
-  if (hintLoopUnroll(hinted) && runOptimizer(hinted, unrolled, ignored) && unrolled.size() <= kMaxGrowth * out.size() &&
+  if (unrollIsCheap(out) && hintLoopUnroll(hinted) && runOptimizer(hinted, unrolled, ignored) && unrolled.size() <= kMaxGrowth * out.size() &&
       unrolled.size() <= kMaxWords)
     out = std::move(unrolled);
   spirv = std::move(out);
