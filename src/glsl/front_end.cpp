@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <memory>
 #include <mutex>
+#include <unordered_map>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
@@ -84,10 +86,52 @@ bool parseStage(glslang::TShader& shader, std::string_view original, const char*
   return ok;
 }
 
-bool optimize(std::vector<uint32_t>& spirv, std::string& log) {
-  // Desktop GLSL without a SPIR-V target leaves the header's version word at 0; the tree uses
-  // nothing beyond SPIR-V 1.0.
-  spirv[1] = 0x00010000u;
+// Sets the Unroll hint on every loop that does not ask for DontUnroll (SPIR-V 1.0 section
+// 3.23, Loop Control); returns whether there was one to hint. SPIRV-Tools' full unroller, in its
+// performance passes, unrolls only hinted loops, and only those with a constant trip count.
+bool hintLoopUnroll(std::vector<uint32_t>& spirv) {
+  constexpr uint32_t kOpLoopMerge = 246, kUnroll = 0x1, kDontUnroll = 0x2;
+  bool any = false;
+  for (size_t i = 5; i < spirv.size();) {
+    const uint32_t words = spirv[i] >> 16;
+    if (words == 0) break;
+    if ((spirv[i] & 0xffffu) == kOpLoopMerge && words >= 4 && i + 3 < spirv.size() && !(spirv[i + 3] & kDontUnroll)) {
+      spirv[i + 3] |= kUnroll;
+      any = true;
+    }
+    i += words;
+  }
+  return any;
+}
+
+// Whether unrolling the loops of `rolled` (the optimized program without hints) stays cheap to
+// try: the unroller copies a loop body once per trip before glint can judge the size, so a long
+// or deeply nested loop would cost seconds of compile time only to be thrown away. A loop's trip
+// count is bounded here by the largest integer constant any integer comparison reads (a loop
+// without one has no constant trip count and is not unrolled), nested loops by that bound to
+// the power of the number of loops.
+bool unrollIsCheap(const std::vector<uint32_t>& rolled) {
+  constexpr uint32_t kOpConstant = 43, kOpLoopMerge = 246, kOpIEqual = 170, kOpSLessThanEqual = 179;
+  constexpr double kMaxCopies = 1024.0;
+  std::unordered_map<uint32_t, int64_t> constants;
+  int loops = 0;
+  int64_t bound = 1;
+  for (size_t i = 5; i < rolled.size();) {
+    const uint32_t words = rolled[i] >> 16, op = rolled[i] & 0xffffu;
+    if (words == 0 || i + words > rolled.size()) return false;
+    if (op == kOpConstant && words == 4) constants[rolled[i + 2]] = int32_t(rolled[i + 3]);
+    if (op == kOpLoopMerge) ++loops;
+    if (op >= kOpIEqual && op <= kOpSLessThanEqual && words == 5)
+      for (int k = 3; k < 5; ++k) {
+        auto it = constants.find(rolled[i + k]);
+        if (it != constants.end()) bound = std::max(bound, it->second < 0 ? -it->second : it->second);
+      }
+    i += words;
+  }
+  return std::pow(double(bound), double(loops)) <= kMaxCopies;
+}
+
+bool runOptimizer(const std::vector<uint32_t>& spirv, std::vector<uint32_t>& out, std::string& log) {
   spvtools::Optimizer optimizer(SPV_ENV_UNIVERSAL_1_0);
   std::string messages;
   optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
@@ -99,11 +143,29 @@ bool optimize(std::vector<uint32_t>& spirv, std::string& log) {
   // what it needs itself.
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);
-  std::vector<uint32_t> out;
   if (!optimizer.Run(spirv.data(), spirv.size(), &out, options)) {
     log += messages.empty() ? std::string("optimizer: failed\n") : messages;
     return false;
   }
+  return true;
+}
+
+bool optimize(std::vector<uint32_t>& spirv, std::string& log) {
+  // Desktop GLSL without a SPIR-V target leaves the header's version word at 0; the tree uses
+  // nothing beyond SPIR-V 1.0.
+  spirv[1] = 0x00010000u;
+  std::vector<uint32_t> out;
+  if (!runOptimizer(spirv, out, log)) return false;
+  // Loops with a constant trip count are unrolled in full when the program stays small: the
+  // interpreter then pays no scheduler, phi copies or indexed reads per iteration, and the
+  // fusions work across the former iterations. A long loop would only grow the program (and
+  // its register file), so past kMaxGrowth times the rolled size the rolled program is kept.
+  constexpr size_t kMaxGrowth = 6, kMaxWords = 1u << 16;
+  std::vector<uint32_t> hinted = spirv, unrolled;
+  std::string ignored;
+  if (unrollIsCheap(out) && hintLoopUnroll(hinted) && runOptimizer(hinted, unrolled, ignored) && unrolled.size() <= kMaxGrowth * out.size() &&
+      unrolled.size() <= kMaxWords)
+    out = std::move(unrolled);
   spirv = std::move(out);
   return true;
 }
