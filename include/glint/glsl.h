@@ -29,12 +29,32 @@ namespace glint::glsl {
 
 inline constexpr int kMaxTextureUnits = 32;
 
+enum class ValueKind : uint8_t { Float, Int, UInt, Bool, Sampler };
+
 struct CompileOptions {
   // glBindAttribLocation before linking: name -> attribute index. Others: layout(location), the
   // compatibility names above, then the lowest free indices in declaration order.
   std::vector<std::pair<std::string, int>> attributeLocations;
   // glBindFragDataLocation: fragment output name -> colour output index.
   std::vector<std::pair<std::string, int>> fragDataLocations;
+  // glTransformFeedbackVaryings (GL 3.3 section 2.15): outputs of the last vertex-processing
+  // stage to keep in varying slots whether or not the fragment shader reads them: a variable
+  // ("v", "Block.member"), an array element ("a[2]"), gl_Position or gl_PointSize. The link fails
+  // when one is not an output of that stage.
+  std::vector<std::string> feedbackVaryings;
+};
+
+// Where a linked program keeps one CompileOptions::feedbackVaryings entry: `components` scalars
+// from varying slot `slot` (or, for gl_Position / gl_PointSize, VertexOutput::position /
+// pointSize), and its GL type as glGetTransformFeedbackVarying reports it.
+struct FeedbackVarying {
+  enum class Source : uint8_t { Varying, Position, PointSize };
+  Source source = Source::Varying;
+  int slot = 0;
+  int components = 0;
+  ValueKind kind = ValueKind::Float;
+  int columns = 1, rows = 1;  // matrices: columns x rows; vectors and scalars: 1 x size
+  int arraySize = 1;          // a whole array: its length (the type is the element's)
 };
 
 class Program;
@@ -78,7 +98,6 @@ struct StageCheck {
 };
 StageCheck checkStage(Stage stage, std::string_view source);
 
-enum class ValueKind : uint8_t { Float, Int, UInt, Bool, Sampler };
 
 // An active uniform as GL reports it (glGetActiveUniform): arrays once, by their name;
 // struct members as separate leaves ("light.color", "lights[1].color").
@@ -183,6 +202,8 @@ class Program {
   bool bindTexture(std::string_view samplerName, const Texture* texture, const SamplerState& sampler);
 
   StageLayouts stageLayouts() const;
+  // CompileOptions::feedbackVaryings as linked, in the same order.
+  std::span<const FeedbackVarying> feedbackVaryings() const;
 
   int attributeLocation(std::string_view name) const;  // -1 when not an active attribute
   int fragDataLocation(std::string_view name) const;   // -1 when not an active output

@@ -407,6 +407,24 @@ struct RenderState {
 // ---------------------------------------------------------------------------------------------
 // Draws and the device
 
+// Transform feedback (GL 3.3 section 2.15) and GL_PRIMITIVES_GENERATED: the primitives leaving
+// vertex processing (after the tessellation and geometry stages, before clipping), strips, loops
+// and fans as independent points, lines and triangles, handed over in the draw's primitive order
+// (instance by instance) whatever the thread count.
+struct CapturedVertex {
+  const float* position;  // clip coordinates x, y, z, w as the last stage wrote them
+  const float* varyings;  // Program::varyingCount values (integer varyings hold their value as a float)
+  float pointSize;
+};
+class PrimitiveCapture {
+ public:
+  // 1 (points), 2 (lines) or 3 (triangles) vertices, in the order the spec records them.
+  virtual void capture(std::span<const CapturedVertex> vertices) = 0;
+
+ protected:
+  ~PrimitiveCapture() = default;
+};
+
 struct DrawCall {
   Primitive primitive = Primitive::Triangles;
   std::span<const VertexAttribute> attributes;  // attribute i feeds VertexInput::attributes[i]
@@ -421,6 +439,8 @@ struct DrawCall {
   Framebuffer* target = nullptr;
   int patchVertices = 3;         // glPatchParameteri(GL_PATCH_VERTICES), 1 .. kMaxPatchVertices
   TessLevels patchDefaultLevels;  // GL_PATCH_DEFAULT_OUTER_LEVEL / _INNER_LEVEL
+  PrimitiveCapture* capture = nullptr;  // sees every primitive before clipping (runs the front end on one thread)
+  bool rasterizerDiscard = false;       // GL_RASTERIZER_DISCARD: primitives stop after capture
 };
 
 struct ClearRequest {

@@ -573,6 +573,8 @@ struct GlContext {
   std::shared_ptr<void> shaderPrivate;
   // GL 3.x buffer bindings (uniform, copy, transform feedback) and uniform-block state (buffer_state.h).
   std::shared_ptr<void> bufferPrivate;
+  // Transform feedback objects, GL_RASTERIZER_DISCARD and the primitive queries (transform_feedback.h).
+  std::shared_ptr<void> transformFeedbackPrivate;
 
   // -- occlusion queries (GL 1.5 section 4.1.6A, queries.cpp); query objects are per context.
   struct QueryObject {

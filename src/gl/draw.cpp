@@ -7,6 +7,7 @@
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/texture_formats.h"
+#include "gl/transform_feedback.h"
 #include "gl/shader_state.h"
 
 #include <algorithm>
@@ -659,6 +660,7 @@ void drawAttributes(GlContext& c, GLenum mode, std::span<const glint::VertexAttr
   call.program = program;
   call.state = state;
   call.target = target;
+  call.rasterizerDiscard = rasterizerDiscard(c);
   c.device->draw(call);
 }
 

@@ -17,6 +17,7 @@
 
 #include "gl/context.h"
 #include "gl/draw.h"
+#include "gl/transform_feedback.h"
 
 namespace glint::gl {
 namespace {
@@ -41,7 +42,13 @@ bool occlusionTarget(GLenum t) { return t == GL_SAMPLES_PASSED || t == GL_ANY_SA
 GLuint* activeSlot(GlContext& c, GLenum target) {
   if (occlusionTarget(target)) return &c.activeQuery;
   if (target == GL_TIME_ELAPSED) return &c.core30.activeTimerQuery;
-  return nullptr;
+  return feedbackQuerySlot(c, target);  // PRIMITIVES_GENERATED, TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN
+}
+
+// Whether `id` is the query in progress of some target.
+bool queryInProgress(GlContext& c, GLuint id) {
+  return id == c.activeQuery || id == c.core30.activeTimerQuery || id == *feedbackQuerySlot(c, GL_PRIMITIVES_GENERATED) ||
+         id == *feedbackQuerySlot(c, GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
 }
 
 void endQuery(GlContext& c, GLuint* slot) {
@@ -49,6 +56,8 @@ void endQuery(GlContext& c, GLuint* slot) {
   if (slot == &c.activeQuery) {
     const uint64_t samples = samplesPassedSoFar(c) - c.activeQueryStart;
     q.samples = q.target == GL_ANY_SAMPLES_PASSED ? (samples > 0 ? 1 : 0) : samples;
+  } else if (slot != &c.core30.activeTimerQuery) {
+    q.samples = feedbackQueryCount(c, q.target) - q.samples;  // glBeginQuery kept the count there
   } else {
     flushRendering(c);
     q.samples = timestampNanoseconds() - c.core30.timerStart;
@@ -63,7 +72,7 @@ bool queryObjectValue(GlContext& c, GLuint id, GLenum pname, uint64_t* value) {
     return false;
   }
   const GlContext::QueryObject* q = id ? queryObject(c, id) : nullptr;
-  if (!q || id == c.activeQuery || id == c.core30.activeTimerQuery) {
+  if (!q || queryInProgress(c, id)) {
     setError(c, GL_INVALID_OPERATION);
     return false;
   }
@@ -122,6 +131,8 @@ GLINT_GL_API void GLAPIENTRY glDeleteQueries(GLsizei n, const GLuint* ids) {
       // section 4.1.6A allows).
       if (ids[i] == c.activeQuery) endQuery(c, &c.activeQuery);
       if (ids[i] == c.core30.activeTimerQuery) endQuery(c, &c.core30.activeTimerQuery);
+      for (GLenum t : {GL_PRIMITIVES_GENERATED, GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN})
+        if (ids[i] == *feedbackQuerySlot(c, t)) endQuery(c, feedbackQuerySlot(c, t));
       if (ids[i] == c.core30.conditionalQuery) c.core30.conditionalQuery = 0;
       c.queries.erase(ids[i]);
     }
@@ -148,7 +159,7 @@ GLINT_GL_API void GLAPIENTRY glBeginQuery(GLenum target, GLuint id) {
     // Section 4.1.6A: name zero, or a query of this target already in progress; GL 3.3: a query
     // in progress on another target, or one of another type.
     if (id == 0 || *slot != 0 || !knownQueryName(c, id)) return setError(c, GL_INVALID_OPERATION);
-    if (id == c.activeQuery || id == c.core30.activeTimerQuery) return setError(c, GL_INVALID_OPERATION);
+    if (queryInProgress(c, id)) return setError(c, GL_INVALID_OPERATION);
     GlContext::QueryObject& q = c.queries[id];  // GL 1.5 accepts names glGenQueries did not return
     if (q.begun && q.target != target) return setError(c, GL_INVALID_OPERATION);
     q.begun = true;
@@ -156,6 +167,8 @@ GLINT_GL_API void GLAPIENTRY glBeginQuery(GLenum target, GLuint id) {
     q.samples = 0;
     if (slot == &c.activeQuery) {
       c.activeQueryStart = samplesPassedSoFar(c);
+    } else if (slot != &c.core30.activeTimerQuery) {
+      q.samples = feedbackQueryCount(c, target);  // the count at the start, until glEndQuery
     } else {
       flushRendering(c);
       c.core30.timerStart = timestampNanoseconds();
@@ -180,8 +193,7 @@ GLINT_GL_API void GLAPIENTRY glQueryCounter(GLuint id, GLenum target) {
   immediate([=](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     if (target != GL_TIMESTAMP) return setError(c, GL_INVALID_ENUM);
-    if (id == 0 || !knownQueryName(c, id) || id == c.activeQuery || id == c.core30.activeTimerQuery)
-      return setError(c, GL_INVALID_OPERATION);
+    if (id == 0 || !knownQueryName(c, id) || queryInProgress(c, id)) return setError(c, GL_INVALID_OPERATION);
     GlContext::QueryObject& q = c.queries[id];
     if (q.begun && q.target != GL_TIMESTAMP) return setError(c, GL_INVALID_OPERATION);
     flushRendering(c);  // the time at which the commands before it are complete
@@ -254,7 +266,7 @@ GLINT_GL_API void GLAPIENTRY glBeginConditionalRender(GLuint id, GLenum mode) {
       return setError(c, GL_INVALID_ENUM);
     if (c.core30.conditionalQuery != 0) return setError(c, GL_INVALID_OPERATION);
     // The query must have been ended (section 2.14) and count samples.
-    if (!it->second.begun || id == c.activeQuery || id == c.core30.activeTimerQuery || !occlusionTarget(it->second.target))
+    if (!it->second.begun || queryInProgress(c, id) || !occlusionTarget(it->second.target))
       return setError(c, GL_INVALID_OPERATION);
     c.core30.conditionalQuery = id;
     c.core30.conditionalMode = mode;

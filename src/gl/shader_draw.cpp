@@ -9,6 +9,7 @@
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
+#include "gl/transform_feedback.h"
 
 namespace glint::gl {
 namespace {
@@ -194,6 +195,8 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   call.target = fb;
   call.patchVertices = s->patchVertices;
   call.patchDefaultLevels = s->patchDefaultLevels;
+  call.capture = transformFeedbackCapture(c);  // transform feedback, PRIMITIVES_GENERATED
+  call.rasterizerDiscard = rasterizerDiscard(c);
   // Device::draw shades the vertices before it returns; the fragment stage runs at the flush,
   // so the program object stays alive (and unchanged, settleProgram) until then.
   c.frame.keepAlive.push_back(s->current);
@@ -212,6 +215,7 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
 bool* shaderCapabilityFlag(GlContext& c, GLenum cap) {
   if (cap == GL_VERTEX_PROGRAM_POINT_SIZE) return &shaderState(c).vertexProgramPointSize;
   if (cap == GL_VERTEX_PROGRAM_TWO_SIDE) return &shaderState(c).vertexProgramTwoSide;
+  if (cap == GL_RASTERIZER_DISCARD) return rasterizerDiscardFlag(c);
   return vertexCapabilityFlag(c, cap);
 }
 
@@ -232,6 +236,7 @@ int queryShaderState(GlContext& c, GLenum pname, double* v) {
     case GL_DRAW_BUFFER0: v[0] = c.s.colorBuffer.drawBuffer; return 1;
     default:
       if (const int n = queryStageState(c, pname, v)) return n;
+      if (const int n = queryTransformFeedbackState(c, pname, v)) return n;
       return queryVertexArrayState(c, pname, v);
   }
 }

@@ -10,6 +10,7 @@
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
+#include "gl/transform_feedback.h"
 
 namespace glint::gl {
 
@@ -200,6 +201,7 @@ void linkProgram(GlContext& c, ProgramObject& p) {
   glsl::CompileOptions options;
   for (const auto& [name, index] : p.boundAttributes) options.attributeLocations.push_back({name, index});
   options.fragDataLocations = p.boundFragData;
+  options.feedbackVaryings = feedbackVaryingsToLink(p);  // transform_feedback.cpp
   // Vertex + fragment programs take the two-stage path (compatibility built-ins included).
   auto compile = [&](const glsl::CompileOptions& o) {
     const std::string_view vertex = vs ? std::string_view(vs->source) : kDefaultVertexShader;
@@ -222,6 +224,10 @@ void linkProgram(GlContext& c, ProgramObject& p) {
   glsl::CompileResult r = compile(options);
   if (!r.ok()) {
     p.log = r.log.empty() ? std::string("error: link failed\n") : r.log;
+    return;
+  }
+  if (std::string e = checkLinkedFeedback(p, *r.program); !e.empty()) {
+    p.log = e;
     return;
   }
   // Generic attributes read the generic index they are bound to (or were given); built-in ones
@@ -298,6 +304,8 @@ void linkProgram(GlContext& c, ProgramObject& p) {
   }
   p.writesPointSize = false;
   p.layouts = p.program->stageLayouts();
+  p.linkedFeedbackVaryings = p.feedbackVaryings;
+  p.linkedFeedbackMode = p.feedbackMode;
   p.unitTexture.fill(nullptr);
   p.linked = true;
 }
@@ -338,6 +346,8 @@ void deleteProgram(GlContext& c, GLuint name) {
 }
 
 void useProgram(GlContext& c, GLuint name) {
+  // GL 3.3 section 2.15.2 (ARB_transform_feedback2: unless paused).
+  if (transformFeedbackRecording(c)) return setError(c, GL_INVALID_OPERATION);
   ShaderState& s = shaderState(c);
   std::shared_ptr<ProgramObject> next;
   if (name != 0) {
@@ -437,7 +447,8 @@ void getProgramiv(GlContext& c, GLuint name, GLenum pname, GLint* params) {
       *params = p->linked ? GLint(maxNameLength(p->uniforms, [](const glsl::ActiveUniform& u) { return reportedName(u); })) : 0;
       break;
     default:
-      if (!stageLayoutQuery(c, *p, pname, params) && !uniformBlockProgramQuery(c, *p, pname, params))
+      if (!stageLayoutQuery(c, *p, pname, params) && !uniformBlockProgramQuery(c, *p, pname, params) &&
+          !feedbackProgramQuery(c, *p, pname, params))
         setError(c, GL_INVALID_ENUM);
   }
 }
@@ -527,6 +538,8 @@ GLINT_GL_API void GLAPIENTRY glLinkProgram(GLuint program) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     ProgramObject* p = findProgram(c, program);
     if (!p) return;
+    // GL 3.3 section 2.15.2: not the program an active transform feedback object records with.
+    if (transformFeedbackUsesProgram(c, *p)) return setError(c, GL_INVALID_OPERATION);
     if (c.batch.pending()) submitPendingBatch(c);
     ++c.stateSerial;
     linkProgram(c, *p);

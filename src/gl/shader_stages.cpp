@@ -6,6 +6,7 @@
 // queryStageState for the pnames it does not know.
 #include "gl/draw.h"
 #include "gl/shader_state.h"
+#include "gl/transform_feedback.h"
 
 namespace glint::gl {
 namespace {
@@ -46,7 +47,7 @@ GLenum programDrawModeError(GlContext& c, GLenum mode) {
   // GL 4.6 section 10.1.15: PATCHES needs a tessellation evaluation shader; section 11.2: with
   // one, nothing else can be drawn.
   if ((mode == GL_PATCHES) != tessellation) return GL_INVALID_OPERATION;
-  if (!p || !p->layouts.geometry) return GL_NO_ERROR;
+  if (!p || !p->layouts.geometry) return transformFeedbackDrawError(c, mode);
   // Section 11.3.1: the geometry shader's input type must match the primitives that reach it
   // (the tessellator's output with tessellation).
   Primitive arriving = primitiveClass(mode);
@@ -54,7 +55,8 @@ GLenum programDrawModeError(GlContext& c, GLenum mode) {
     const TessLayout& t = p->layouts.tess;
     arriving = t.pointMode ? Primitive::Points : t.domain == TessDomain::Isolines ? Primitive::Lines : Primitive::Triangles;
   }
-  return arriving == p->layouts.geometryInput ? GL_NO_ERROR : GL_INVALID_OPERATION;
+  if (arriving != p->layouts.geometryInput) return GL_INVALID_OPERATION;
+  return transformFeedbackDrawError(c, mode);
 }
 
 int queryStageState(GlContext& c, GLenum pname, double* v) {

@@ -75,6 +75,10 @@ struct ProgramObject {
   std::array<const Texture*, kMaxTextureUnits> unitTexture{};
   std::array<SamplerState, kMaxTextureUnits> unitSampler{};
   bool inFlight = false;  // drawn since the device last flushed: flush before changing it
+  // glTransformFeedbackVaryings (transform_feedback.cpp): for the next link, and as the last
+  // successful link used them.
+  std::vector<std::string> feedbackVaryings, linkedFeedbackVaryings;
+  GLenum feedbackMode = GL_INTERLEAVED_ATTRIBS, linkedFeedbackMode = GL_INTERLEAVED_ATTRIBS;
 };
 
 struct GenericArray {

@@ -10,6 +10,7 @@
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
+#include "gl/transform_feedback.h"
 
 namespace glint::gl {
 
@@ -399,6 +400,7 @@ GLINT_GL_API void GLAPIENTRY glClear(GLbitfield mask) {
     glint::Framebuffer* fb = drawFramebuffer(c);
     if (c.boundFramebuffer != 0 && (!fb || !fb->isComplete())) return setError(c, GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
     if (!fb || c.feedback.renderMode != GL_RENDER || !conditionalRenderPasses(c)) return;
+    if (rasterizerDiscard(c)) return;  // GL 3.0 section 4.2.3 (and Mesa): glClear is ignored
     const ServerAttribs& s = c.s;
     glint::ClearRequest r;
     r.color = (mask & GL_COLOR_BUFFER_BIT) && s.colorBuffer.drawBuffer != GL_NONE;

@@ -12,6 +12,7 @@
 #include "gl/draw.h"
 #include "gl/fbo_core.h"
 #include "gl/shader_state.h"
+#include "gl/transform_feedback.h"
 
 namespace glint::gl {
 
@@ -98,6 +99,8 @@ void bindIndexed(GlContext& c, GLenum target, GLuint index, GLuint buffer, GLint
   BufferState& b = bufferState(c);
   const bool uniform = target == GL_UNIFORM_BUFFER;
   const GLuint count = uniform ? kMaxUniformBufferBindings : kMaxTransformFeedbackBuffers;
+  // GL 3.3 section 2.15.2: feedback bindings stay as they are while transform feedback is active.
+  if (!uniform && transformFeedbackActive(c)) return setError(c, GL_INVALID_OPERATION);
   if (index >= count) return setError(c, GL_INVALID_VALUE);
   if (ranged) {
     // Section 2.9: a buffer's range needs a positive size; uniform ranges start at multiples of

@@ -546,6 +546,8 @@ struct Program::Impl {
   }
 
   std::string link(const CompileOptions& options);
+  std::string linkFeedback(const CompileOptions& options, int& slot);
+  std::vector<FeedbackVarying> feedback;  // CompileOptions::feedbackVaryings as linked
 };
 
 std::string Program::Impl::link(const CompileOptions& options) {
@@ -618,6 +620,7 @@ std::string Program::Impl::link(const CompileOptions& options) {
       fs.inputs.push_back(input);
     }
   }
+  if (std::string e = linkFeedback(options, slot); !e.empty()) return e;
   program.varyingCount = slot;
 
   // Fragment outputs.
@@ -655,6 +658,97 @@ std::string Program::Impl::link(const CompileOptions& options) {
   }
   program.colorOutputCount = std::max(colorCount, 1);
   program.mayDiscard = fs.exe.usesDiscard;
+  return {};
+}
+
+// Transform feedback varyings (GL 3.3 section 2.15): each names an output of the last
+// vertex-processing stage, or one element of an output array. Components the fragment shader
+// already reads keep their slot; the others get slots after the fragment shader's (flat: no
+// fragment reads them).
+std::string Program::Impl::linkFeedback(const CompileOptions& options, int& slot) {
+  for (const std::string& requested : options.feedbackVaryings) {
+    FeedbackVarying f;
+    if (requested == "gl_Position" || requested == "gl_PointSize") {
+      const Builtin b = requested == "gl_Position" ? Builtin::Position : Builtin::PointSize;
+      bool written = false;
+      for (const InterfaceVar& o : lastGeometry->exe.outputs) written |= o.builtin == b;
+      if (!written) return "link: transform feedback varying '" + requested + "' is not written by the last vertex-processing stage";
+      f.source = b == Builtin::Position ? FeedbackVarying::Source::Position : FeedbackVarying::Source::PointSize;
+      f.components = f.rows = b == Builtin::Position ? 4 : 1;
+      feedback.push_back(f);
+      continue;
+    }
+    std::string base = requested;
+    int element = -1;
+    if (const size_t bracket = requested.find('['); bracket != std::string::npos) {
+      base = requested.substr(0, bracket);
+      const std::string digits = requested.substr(bracket + 1, requested.size() - bracket - 2);
+      if (requested.back() != ']' || digits.empty() || digits.size() > 6 ||
+          digits.find_first_not_of("0123456789") != std::string::npos)
+        return "link: transform feedback varying '" + requested + "' is not a variable or array element";
+      element = std::stoi(digits);
+    }
+    const InterfaceVar* out = nullptr;
+    for (const InterfaceVar& o : lastGeometry->exe.outputs)
+      if (o.builtin == Builtin::None && o.vertices == 0 && !o.patch && o.name == base) out = &o;
+    if (!out || out->kinds.empty())
+      return "link: transform feedback varying '" + requested + "' is not an output of the last vertex-processing stage";
+    // InterfaceVar::columns counts an array's elements times a matrix element's columns; a
+    // float variable of 2..4 columns of 2..4 rows is taken for a matrix (an array of vectors
+    // looks the same and is reported as one).
+    const int total = int(out->kinds.size());
+    const int columns = std::max(1, out->columns);
+    const int rows = std::max(1, total / columns);
+    const bool matrix = out->kinds[0] == ScalarKind::Float && columns >= 2 && columns <= 4 && rows >= 2 && rows <= 4;
+    const bool array = !matrix && columns > 1;
+    f.kind = out->kinds[0] == ScalarKind::Float ? ValueKind::Float : out->kinds[0] == ScalarKind::Int ? ValueKind::Int
+           : out->kinds[0] == ScalarKind::UInt ? ValueKind::UInt : ValueKind::Bool;
+    int first = 0, count = total;
+    if (matrix) {
+      f.columns = columns;
+      f.rows = rows;
+    } else if (array) {
+      f.rows = rows;
+      f.arraySize = columns;
+    } else {
+      f.rows = total;
+    }
+    if (element >= 0) {
+      if (!array || element >= columns) return "link: transform feedback varying '" + requested + "' is outside its array";
+      first = element * rows;
+      count = rows;
+      f.arraySize = 1;
+    }
+    f.components = count;
+    for (int k = first; k < first + count; ++k) {
+      const Reg reg = Reg(out->base + k);
+      int found = -1;
+      for (const Link& l : lastGeometry->outputs)
+        if (l.reg == reg) found = l.slot;
+      if (found < 0) {
+        if (slot >= kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
+        program.interpolation[slot] = Interpolation::Flat;
+        lastGeometry->outputs.push_back(Link{reg, slot, out->kinds[size_t(k)]});
+        found = slot++;
+      }
+      // Components of one varying must be consecutive slots for the capture to read them.
+      if (k == first) f.slot = found;
+      else if (found != f.slot + (k - first)) {
+        f.slot = -1;
+      }
+    }
+    if (f.slot < 0) {
+      // Not consecutive (a fragment input reads part of it, or a back colour sits between): fresh
+      // slots for the whole run.
+      if (slot + count > kMaxVaryings) return "link: more than " + std::to_string(kMaxVaryings) + " varying components";
+      f.slot = slot;
+      for (int k = first; k < first + count; ++k) {
+        program.interpolation[slot] = Interpolation::Flat;
+        lastGeometry->outputs.push_back(Link{Reg(out->base + k), slot++, out->kinds[size_t(k)]});
+      }
+    }
+    feedback.push_back(f);
+  }
   return {};
 }
 
@@ -1217,6 +1311,8 @@ void Program::setClipPlanes(std::span<const Vec4> eyePlanes) {
 }
 std::span<const Vec4> Program::clipPlanes() const { return impl_->vs.clipPlanes; }
 bool Program::twoSidedColor() const { return impl_->fs.twoSidedColor; }
+
+std::span<const FeedbackVarying> Program::feedbackVaryings() const { return impl_->feedback; }
 
 int Program::samplerUnit(std::string_view name) const {
   for (const Executable* x : {&impl_->vs.exe, &impl_->fs.exe, &impl_->tcs.exe, &impl_->tes.exe, &impl_->gs.exe})

@@ -153,6 +153,8 @@ struct Device::Impl {
     uint64_t verticesShaded = 0, primitivesAssembled = 0, primitivesClipped = 0, binned = 0;
     double vertexSeconds = 0.0, primitiveSeconds = 0.0;  // detailed statistics only
     const DrawContext* draw = nullptr;
+    PrimitiveCapture* capture = nullptr;  // DrawCall::capture
+    bool discard = false;                 // primitives go no further than the capture
     // Binning needs the tile grid.
     int tilesX = 0, tilesY = 0;
     bool local = false;
@@ -170,6 +172,9 @@ struct Device::Impl {
   Observer* observer = nullptr;
   bool detailedStatistics = false;
   uint32_t observedDraws = 0;
+  // The draw being run: its capture and whether its primitives are discarded after it.
+  PrimitiveCapture* drawCapture = nullptr;
+  bool drawDiscard = false;
   std::mutex mutex;  // Device is used from one thread at a time; this guards against misuse only
 
   void beginFrame(Framebuffer* target) {
@@ -274,7 +279,8 @@ struct Device::Impl {
       return;
     }
 
-    if (call.primitive == Primitive::Triangles && !anyRestart && !program.geometry && !draw->observer) {
+    if (call.primitive == Primitive::Triangles && !anyRestart && !program.geometry && !draw->observer && !c.capture &&
+        !c.discard) {
       independentTriangles(c, firstPrimitiveId, count);
       if (detailedStatistics) c.primitiveSeconds += std::chrono::duration<double>(Clock::now() - primitivesStart).count();
       return;
@@ -341,9 +347,25 @@ struct Device::Impl {
     }
   }
 
-  // Clip, set up and bin one assembled primitive whose vertices live in `verts`.
+  // Hands one primitive to DrawCall::capture, as the last vertex-processing stage wrote it.
+  static void capturePrimitive(Chunk& c, const ShadedVertices& verts, const AssembledPrimitive& p) {
+    CapturedVertex v[3];
+    const int offset = verts.layout().varyingOffset();
+    for (int k = 0; k < p.vertexCount; ++k) {
+      const float* src = verts.vertex(p.v[k]);
+      v[k] = CapturedVertex{src, src + offset, src[VertexLayout::kPointSize]};
+    }
+    c.capture->capture(std::span<const CapturedVertex>(v, p.vertexCount));
+  }
+
+  // Clip, set up and bin one assembled primitive whose vertices live in `verts`. Every
+  // primitive after vertex processing passes here (but for independentTriangles' fast path,
+  // which draws with neither capture nor discard), so this is where transform feedback sees it.
   void processPrimitive(Chunk& c, const ShadedVertices& verts, const AssembledPrimitive& p, const uint8_t* edgeFlags,
                         float& stippleCarry, Primitive type) {
+    if (c.capture) [[unlikely]]
+      capturePrimitive(c, verts, p);
+    if (c.discard) return;
     const uint32_t planesMask = kMustClipBits;
     if (p.vertexCount == 3) {
       const float* v[3] = {verts.vertex(p.v[0]), verts.vertex(p.v[1]), verts.vertex(p.v[2])};
@@ -567,7 +589,14 @@ struct Device::Impl {
       draw->clipMaxX = std::min<int64_t>(draw->clipMaxX, int64_t(sc.x) + sc.width - 1);
       draw->clipMaxY = std::min<int64_t>(draw->clipMaxY, int64_t(sc.y) + sc.height - 1);
     }
-    if (draw->clipMinX > draw->clipMaxX || draw->clipMinY > draw->clipMaxY) return true;
+    // A scissor rectangle outside the framebuffer draws nothing, but the primitives still reach
+    // transform feedback.
+    drawDiscard = call.rasterizerDiscard;
+    drawCapture = call.capture;
+    if (draw->clipMinX > draw->clipMaxX || draw->clipMinY > draw->clipMaxY) {
+      if (!call.capture) return true;
+      drawDiscard = true;
+    }
 
     VertexShadingJob job;
     job.program = call.program;
@@ -598,7 +627,7 @@ struct Device::Impl {
     const int threads = pool.threadCount();
     uint32_t chunkCount = 1;
     if (threads > 1 && rule.splittable && !restart && call.count >= kParallelFrontEndElements && !program.geometry &&
-        !observer)
+        !observer && !call.capture)
       chunkCount = uint32_t(std::clamp<size_t>(call.count / kMinChunkElements, 2, chunks.size()));
 
     for (int instance = 0; instance < call.instanceCount; ++instance) {
@@ -646,6 +675,8 @@ struct Device::Impl {
 
   void prepareChunk(Chunk& c, const VertexLayout& layout, Arena* arena, Bin* frameBins, bool local) {
     c.vertices.reset(layout);
+    c.capture = drawCapture;
+    c.discard = drawDiscard;
     c.arena = arena;
     c.tilesX = tilesX;
     c.tilesY = tilesY;
