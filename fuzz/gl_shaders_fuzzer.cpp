@@ -75,7 +75,10 @@ using glint::fuzz::Reader;
   X(glProvokingVertex) X(glGenQueries) X(glDeleteQueries) X(glBeginQuery) X(glEndQuery) X(glGetQueryObjectuiv)    \
   X(glBeginConditionalRender) X(glEndConditionalRender) X(glQueryCounter) X(glFenceSync) X(glClientWaitSync)      \
   X(glWaitSync) X(glDeleteSync) X(glGetSynciv) X(glIsSync) X(glGetInteger64v) X(glGetIntegeri_v)                  \
-  X(glGetBooleani_v) X(glClampColor)
+  X(glGetBooleani_v) X(glClampColor) X(glTransformFeedbackVaryings) X(glGetTransformFeedbackVarying)            \
+  X(glBeginTransformFeedback) X(glEndTransformFeedback) X(glPauseTransformFeedback) X(glResumeTransformFeedback)  \
+  X(glGenTransformFeedbacks) X(glDeleteTransformFeedbacks) X(glBindTransformFeedback) X(glIsTransformFeedback)    \
+  X(glDrawTransformFeedback) X(glDrawTransformFeedbackInstanced) X(glDrawTransformFeedbackStream)
 
 struct Gl {
 #define GLINT_FUZZ_DECLARE(name) decltype(&::name) name = nullptr;
@@ -145,6 +148,11 @@ constexpr GLenum kEnums[] = {
     GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, GL_QUERY_RESULT, GL_QUERY_RESULT_AVAILABLE, GL_QUERY_WAIT,
     GL_QUERY_NO_WAIT, GL_QUERY_BY_REGION_WAIT, GL_SYNC_GPU_COMMANDS_COMPLETE, GL_SYNC_STATUS, GL_OBJECT_TYPE,
     GL_SYNC_CONDITION, GL_SYNC_FLAGS, GL_SYNC_FLUSH_COMMANDS_BIT,
+    // Transform feedback.
+    GL_TRANSFORM_FEEDBACK, GL_INTERLEAVED_ATTRIBS, GL_SEPARATE_ATTRIBS, GL_TRANSFORM_FEEDBACK_BINDING,
+    GL_TRANSFORM_FEEDBACK_ACTIVE, GL_TRANSFORM_FEEDBACK_PAUSED, GL_TRANSFORM_FEEDBACK_BUFFER_START,
+    GL_TRANSFORM_FEEDBACK_BUFFER_SIZE, GL_TRANSFORM_FEEDBACK_VARYINGS, GL_TRANSFORM_FEEDBACK_BUFFER_MODE,
+    GL_TRANSFORM_FEEDBACK_VARYING_MAX_LENGTH,
     // glGet pnames.
     GL_MAX_VERTEX_ATTRIBS, GL_MAX_UNIFORM_BUFFER_BINDINGS, GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START,
     GL_UNIFORM_BUFFER_SIZE, GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, GL_MAX_DRAW_BUFFERS, GL_MAX_COLOR_ATTACHMENTS,
@@ -225,6 +233,13 @@ constexpr GLenum kStageOf[kSourceCount] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER,
 constexpr ProgramRecipe kPrograms[] = {
     {{0, 1, -1}}, {{2, 3, -1}}, {{4, 6, -1}}, {{5, 6, -1}}, {{4, 7, 10, -1}}, {{5, 8, 9, 6, -1}}, {{4, 8, 9, 7, 10}},
 };
+
+// Names for glTransformFeedbackVaryings: outputs of the sources above (of some stage), the
+// built-ins and ARB_transform_feedback3's markers, and names no program has.
+const char* const kFeedbackNames[] = {"c", "uv", "gl_Position", "gl_PointSize", "id", "n", "f", "gc", "tc",
+                                      "gl_NextBuffer", "gl_SkipComponents3", "gl_SkipComponents1", "c[1]", "uv[0]",
+                                      "x[2]", "", "[", "f[", "gl_SkipComponents9", "n[4294967296]"};
+constexpr int kFeedbackNameCount = int(sizeof(kFeedbackNames) / sizeof(kFeedbackNames[0]));
 
 // Client memory every call may read or write; sized for the worst case the harness generates.
 struct ClientMemory {
@@ -360,6 +375,13 @@ void shaderOps(Reader& in, ClientMemory& m, int op) {
       }
       if (in.byte() % 4 == 0) CALL(glBindAttribLocation, program, GLuint(in.byte() % 20), "pos");
       if (in.byte() % 4 == 0) CALL(glBindFragDataLocation, program, GLuint(in.byte() % 10), "o1");
+      if (in.byte() % 2 == 0) {  // transform feedback varyings, mostly ones the program has
+        const char* names[8];
+        const int count = in.byte() % 9;
+        for (int i = 0; i < count; ++i) names[i] = kFeedbackNames[in.byte() % kFeedbackNameCount];
+        const GLenum mode = in.byte() % 2 ? GL_INTERLEAVED_ATTRIBS : GL_SEPARATE_ATTRIBS;
+        CALL(glTransformFeedbackVaryings, program, in.byte() % 8 == 0 ? in.anyInt() % 16 : count, names, mode);
+      }
       CALL(glLinkProgram, program);
       CALL(glUseProgram, program);
       remember(m, in, program);
@@ -854,6 +876,47 @@ void stateOps(Reader& in, ClientMemory& m, int op) {
       }
       break;
     case 6: CALL(glClear, GLbitfield(in.anyInt())); break;
+    case 7: {  // transform feedback: objects, begin / pause / resume / end, draws of the capture
+      const GLenum modes[] = {GL_POINTS, GL_LINES, GL_TRIANGLES, in.enumeration()};
+      switch (in.byte() % 11) {
+        case 0: {
+          GLuint name = 0;
+          CALL(glGenTransformFeedbacks, in.byte() % 8 == 0 ? -1 : 1, &name);
+          remember(m, in, name);
+          break;
+        }
+        case 1: CALL(glBindTransformFeedback, in.byte() % 8 == 0 ? in.enumeration() : GL_TRANSFORM_FEEDBACK, pickName(in, m)); break;
+        case 2: {
+          const GLuint name = pickName(in, m);
+          CALL(glDeleteTransformFeedbacks, in.byte() % 8 == 0 ? -1 : 1, &name);
+          break;
+        }
+        case 3: if (gl.glIsTransformFeedback) (void)gl.glIsTransformFeedback(pickName(in, m)); break;
+        case 4: CALL(glBeginTransformFeedback, modes[in.byte() % 4]); break;
+        case 5: CALL(glEndTransformFeedback); break;
+        case 6: CALL(glPauseTransformFeedback); break;
+        case 7: CALL(glResumeTransformFeedback); break;
+        case 8: {
+          GLsizei length = 0, size = 0;
+          GLenum type = 0;
+          CALL(glGetTransformFeedbackVarying, pickName(in, m), GLuint(in.byte() % 4 == 0 ? in.anyInt() : in.byte() % 8),
+               GLsizei(in.byte()) - 8, &length, &size, &type, m.text.data());
+          break;
+        }
+        case 9:
+          validateClientArrays(m);
+          CALL(glDrawTransformFeedbackInstanced, modes[in.byte() % 4], pickName(in, m), in.byte() % 4 == 0 ? in.anyInt() : 1 + in.byte() % 3);
+          break;
+        default:
+          validateClientArrays(m);
+          if (in.byte() % 2)
+            CALL(glDrawTransformFeedback, modes[in.byte() % 4], pickName(in, m));
+          else
+            CALL(glDrawTransformFeedbackStream, modes[in.byte() % 4], pickName(in, m), GLuint(in.byte() % 6));
+          break;
+      }
+      break;
+    }
     default: {
       // glReadPixels into client memory, or at an offset into a bound pack buffer.
       const GLint x = in.anyInt(), y = in.anyInt();
@@ -879,7 +942,7 @@ void runOp(Reader& in, ClientMemory& m) {
     case 3: drawOps(in, m, in.byte() % 8); break;
     case 4: textureOps(in, m, in.byte() % 11); break;
     case 5: framebufferOps(in, m, in.byte() % 10); break;
-    default: stateOps(in, m, in.byte() % 8); break;
+    default: stateOps(in, m, in.byte() % 9); break;
   }
   const GLenum error = gl.glGetError();
   if (kTrace) std::fprintf(stderr, "op %d: error 0x%04x\n", op % 7, error);
@@ -930,6 +993,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   while (gl.glGetError() != GL_NO_ERROR) {
   }
   CALL(glEndConditionalRender);
+  CALL(glEndTransformFeedback);
+  CALL(glDisable, GL_RASTERIZER_DISCARD);
   CALL(glUseProgram, 0);
   CALL(glBindFramebuffer, GL_FRAMEBUFFER, 0);
   CALL(glBindFramebufferEXT, GL_FRAMEBUFFER, 0);
