@@ -376,9 +376,9 @@ void shaderOps(Reader& in, ClientMemory& m, int op) {
       if (in.byte() % 4 == 0) CALL(glBindAttribLocation, program, GLuint(in.byte() % 20), "pos");
       if (in.byte() % 4 == 0) CALL(glBindFragDataLocation, program, GLuint(in.byte() % 10), "o1");
       if (in.byte() % 2 == 0) {  // transform feedback varyings, mostly ones the program has
-        const char* names[8];
+        const char* names[16];  // the hostile count below reads at most 15
         const int count = in.byte() % 9;
-        for (int i = 0; i < count; ++i) names[i] = kFeedbackNames[in.byte() % kFeedbackNameCount];
+        for (int i = 0; i < 16; ++i) names[i] = i < count ? kFeedbackNames[in.byte() % kFeedbackNameCount] : kFeedbackNames[0];
         const GLenum mode = in.byte() % 2 ? GL_INTERLEAVED_ATTRIBS : GL_SEPARATE_ATTRIBS;
         CALL(glTransformFeedbackVaryings, program, in.byte() % 8 == 0 ? in.anyInt() % 16 : count, names, mode);
       }

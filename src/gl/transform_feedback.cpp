@@ -10,6 +10,7 @@
 #include "gl/transform_feedback.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "gl/draw.h"
@@ -102,11 +103,14 @@ class FeedbackCapture final : public PrimitiveCapture {
                                                                                      : v.varyings + f.slot;
           for (int k = 0; k < f.components; ++k, out += 4) {
             // Integer varyings travel as their value in a float (glsl/program.cpp's links).
+            // float(INT_MAX) rounds up past the int range: clamp before converting.
             if (f.kind == glsl::ValueKind::Int) {
-              const int32_t i = int32_t(src[k]);
+              const double d = std::isnan(src[k]) ? 0.0 : std::clamp(double(src[k]), -2147483648.0, 2147483647.0);
+              const int32_t i = int32_t(d);
               std::memcpy(out, &i, 4);
             } else if (f.kind == glsl::ValueKind::UInt || f.kind == glsl::ValueKind::Bool) {
-              const uint32_t u = uint32_t(src[k]);
+              const double d = std::isnan(src[k]) ? 0.0 : std::clamp(double(src[k]), 0.0, 4294967295.0);
+              const uint32_t u = uint32_t(d);
               std::memcpy(out, &u, 4);
             } else {
               std::memcpy(out, &src[k], 4);
