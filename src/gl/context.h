@@ -591,6 +591,8 @@ struct GlContext {
   std::shared_ptr<void> shaderPrivate;
   // GL 3.x buffer bindings (uniform, copy, transform feedback) and uniform-block state (buffer_state.h).
   std::shared_ptr<void> bufferPrivate;
+  // Transform feedback objects, GL_RASTERIZER_DISCARD and the primitive queries (transform_feedback.h).
+  std::shared_ptr<void> transformFeedbackPrivate;
 
   // -- debug output (GL 4.3 chapter 20, debug_messages.h): the two enables and, once used, the
   // log, callback, filters and groups.

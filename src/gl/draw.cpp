@@ -7,6 +7,7 @@
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/texture_formats.h"
+#include "gl/transform_feedback.h"
 #include "gl/shader_state.h"
 
 #include <algorithm>
@@ -660,6 +661,7 @@ void drawAttributes(GlContext& c, GLenum mode, std::span<const glint::VertexAttr
   call.program = program;
   call.state = state;
   call.target = target;
+  call.rasterizerDiscard = rasterizerDiscard(c);
   // glDraw*Instanced (GL 3.1) without a program: each instance is the same geometry.
   const int instances = c.bufferPrivate ? bufferState(c).draw.instances : 1;
   for (int i = 0; i < instances; ++i) c.device->draw(call);

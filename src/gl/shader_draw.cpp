@@ -9,6 +9,7 @@
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
+#include "gl/transform_feedback.h"
 
 namespace glint::gl {
 namespace {
@@ -64,9 +65,10 @@ VertexAttribute genericStream(GlContext& c, const GenericArray& a, uint32_t firs
   va.normalized = a.normalized;
   va.stride = a.stride ? a.stride : a.size * typeBytes(a.type);
   if (a.buffer) {
-    const size_t offset = reinterpret_cast<uintptr_t>(a.pointer);
-    va.data = a.buffer->data.data() + offset;
-    va.sizeBytes = offset < a.buffer->data.size() ? a.buffer->data.size() - offset : 0;
+    // An offset at or past the end reads nothing (robust access); no pointer past the store.
+    const size_t offset = reinterpret_cast<uintptr_t>(a.pointer), size = a.buffer->data.size();
+    va.data = a.buffer->data.data() + (offset < size ? offset : 0);
+    va.sizeBytes = offset < size ? size - offset : 0;
   } else {
     va.data = a.pointer;
     va.sizeBytes = kUnboundedClientBytes;
@@ -218,6 +220,8 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
   call.target = fb;
   call.patchVertices = s->patchVertices;
   call.patchDefaultLevels = s->patchDefaultLevels;
+  call.capture = transformFeedbackCapture(c);  // transform feedback, PRIMITIVES_GENERATED
+  call.rasterizerDiscard = rasterizerDiscard(c);
   // Device::draw shades the vertices before it returns; the fragment stage runs at the flush,
   // so the program object stays alive (and unchanged, settleProgram) until then.
   c.frame.keepAlive.push_back(s->current);
@@ -236,6 +240,7 @@ bool drawWithProgram(GlContext& c, GLenum mode, std::span<const VertexAttribute>
 bool* shaderCapabilityFlag(GlContext& c, GLenum cap) {
   if (cap == GL_VERTEX_PROGRAM_POINT_SIZE) return &shaderState(c).vertexProgramPointSize;
   if (cap == GL_VERTEX_PROGRAM_TWO_SIDE) return &shaderState(c).vertexProgramTwoSide;
+  if (cap == GL_RASTERIZER_DISCARD) return rasterizerDiscardFlag(c);
   return vertexCapabilityFlag(c, cap);
 }
 
@@ -256,6 +261,7 @@ int queryShaderState(GlContext& c, GLenum pname, double* v) {
     case GL_DRAW_BUFFER0: v[0] = c.s.colorBuffer.drawBuffer; return 1;
     default:
       if (const int n = queryStageState(c, pname, v)) return n;
+      if (const int n = queryTransformFeedbackState(c, pname, v)) return n;
       return queryVertexArrayState(c, pname, v);
   }
 }
