@@ -75,7 +75,10 @@ using glint::fuzz::Reader;
   X(glProvokingVertex) X(glGenQueries) X(glDeleteQueries) X(glBeginQuery) X(glEndQuery) X(glGetQueryObjectuiv)    \
   X(glBeginConditionalRender) X(glEndConditionalRender) X(glQueryCounter) X(glFenceSync) X(glClientWaitSync)      \
   X(glWaitSync) X(glDeleteSync) X(glGetSynciv) X(glIsSync) X(glGetInteger64v) X(glGetIntegeri_v)                  \
-  X(glGetBooleani_v) X(glClampColor)
+  X(glGetBooleani_v) X(glClampColor) X(glTexImage1D) X(glTexSubImage1D) X(glTexSubImage3D) X(glGetTexImage)      \
+  X(glDrawPixels) X(glBitmap) X(glPolygonStipple) X(glGetPolygonStipple) X(glPixelMapfv) X(glPixelMapuiv)       \
+  X(glPixelMapusv) X(glGetPixelMapfv) X(glGetPixelMapuiv) X(glGetPixelMapusv) X(glCompressedTexImage2D)          \
+  X(glGetCompressedTexImage) X(glWindowPos2i)
 
 struct Gl {
 #define GLINT_FUZZ_DECLARE(name) decltype(&::name) name = nullptr;
@@ -591,6 +594,69 @@ void drawOps(Reader& in, ClientMemory& m, int op) {
   }
 }
 
+// Pixel commands through a bound pixel pack / unpack buffer at small or hostile offsets, with
+// random pixel store modes set for this call only: every other pixel call keeps the default
+// modes, so the client images the harness passes elsewhere stay large enough.
+void pixelBufferOps(Reader& in, ClientMemory& m) {
+  const bool pack = in.byte() % 2;
+  const GLenum binding = pack ? GL_PIXEL_PACK_BUFFER_BINDING : GL_PIXEL_UNPACK_BUFFER_BINDING;
+  if (integer(binding) == 0) CALL(glBindBuffer, pack ? GL_PIXEL_PACK_BUFFER : GL_PIXEL_UNPACK_BUFFER, pickName(in, m));
+  if (integer(binding) == 0) return;
+  constexpr GLenum kPackModes[] = {GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_PACK_ALIGNMENT,
+                                   GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES, GL_PACK_LSB_FIRST, GL_PACK_SWAP_BYTES};
+  constexpr GLenum kUnpackModes[] = {GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS,
+                                     GL_UNPACK_ALIGNMENT, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES,
+                                     GL_UNPACK_LSB_FIRST, GL_UNPACK_SWAP_BYTES};
+  const GLenum* modes = pack ? kPackModes : kUnpackModes;
+  for (int i = 0, n = in.byte() % 4; i < n; ++i)
+    CALL(glPixelStorei, modes[in.byte() % 8], in.byte() % 8 == 0 ? in.anyInt() : GLint(in.byte() % 70));
+  void* offset = reinterpret_cast<void*>(bufferOffset(in));
+  const GLsizei w = in.side(), h = in.side(), d = GLsizei(in.byte() % 6) - 1;
+  const GLenum target = in.enumeration(), format = in.enumeration(), type = in.enumeration();
+  const GLint level = in.byte() % 3;
+  const GLenum map = GLenum(GL_PIXEL_MAP_I_TO_I + in.byte() % 11);
+  const GLsizei mapSize = in.byte() % 8 == 0 ? in.anyInt() : GLsizei(in.byte() % 70);
+  if (pack) {
+    switch (in.byte() % 6) {
+      case 0: CALL(glReadPixels, GLint(in.byte() % 70), GLint(in.byte() % 70), w, h, format, type, offset); break;
+      case 1: CALL(glGetTexImage, target, level, format, type, offset); break;
+      case 2: CALL(glGetPolygonStipple, static_cast<GLubyte*>(offset)); break;
+      case 3: CALL(glGetPixelMapfv, map, static_cast<GLfloat*>(offset)); break;
+      case 4:
+        if (in.byte() % 2)
+          CALL(glGetPixelMapuiv, map, static_cast<GLuint*>(offset));
+        else
+          CALL(glGetPixelMapusv, map, static_cast<GLushort*>(offset));
+        break;
+      default: CALL(glGetCompressedTexImage, target, level, offset); break;
+    }
+  } else {
+    switch (in.byte() % 10) {
+      case 0: CALL(glTexImage1D, target, level, GLint(in.enumeration()), w, 0, format, type, offset); break;
+      case 1: CALL(glTexImage2D, target, level, GLint(in.enumeration()), w, h, 0, format, type, offset); break;
+      case 2: CALL(glTexImage3D, target, level, GLint(in.enumeration()), w, h, d, 0, format, type, offset); break;
+      case 3: CALL(glTexSubImage1D, target, level, in.anyInt(), w, format, type, offset); break;
+      case 4: CALL(glTexSubImage3D, target, level, 0, 0, 0, w, h, d, format, type, offset); break;
+      case 5:
+        CALL(glWindowPos2i, GLint(in.byte() % 70) - 3, GLint(in.byte() % 70) - 3);
+        CALL(glDrawPixels, w, h, format, type, offset);
+        break;
+      case 6: CALL(glBitmap, w, h, in.anyFloat(), in.anyFloat(), in.anyFloat(), in.anyFloat(), static_cast<GLubyte*>(offset)); break;
+      case 7: CALL(glPolygonStipple, static_cast<GLubyte*>(offset)); break;
+      case 8:
+        switch (in.byte() % 3) {
+          case 0: CALL(glPixelMapfv, map, mapSize, static_cast<GLfloat*>(offset)); break;
+          case 1: CALL(glPixelMapuiv, map, mapSize, static_cast<GLuint*>(offset)); break;
+          default: CALL(glPixelMapusv, map, mapSize, static_cast<GLushort*>(offset)); break;
+        }
+        break;
+      default: CALL(glCompressedTexImage2D, target, level, in.enumeration(), w, h, 0, GLsizei(in.byte()) * 16, offset); break;
+    }
+  }
+  for (const GLenum mode : pack ? kPackModes : kUnpackModes)
+    CALL(glPixelStorei, mode, mode == GL_PACK_ALIGNMENT || mode == GL_UNPACK_ALIGNMENT ? 4 : 0);
+}
+
 void textureOps(Reader& in, ClientMemory& m, int op) {
   const GLenum target = in.enumeration();
   switch (op) {
@@ -652,6 +718,7 @@ void textureOps(Reader& in, ClientMemory& m, int op) {
       }
       break;
     }
+    case 11: pixelBufferOps(in, m); break;
     default: {
       GLuint name = pickName(in, m);
       if (in.byte() % 2)
@@ -877,7 +944,7 @@ void runOp(Reader& in, ClientMemory& m) {
     case 1: bufferOps(in, m, in.byte() % 9); break;
     case 2: attributeOps(in, m, in.byte() % 8); break;
     case 3: drawOps(in, m, in.byte() % 8); break;
-    case 4: textureOps(in, m, in.byte() % 11); break;
+    case 4: textureOps(in, m, in.byte() % 12); break;
     case 5: framebufferOps(in, m, in.byte() % 10); break;
     default: stateOps(in, m, in.byte() % 8); break;
   }

@@ -3,6 +3,7 @@
 // only the groups in the pushed mask. GL_ENABLE_BIT restores every capability through the same
 // table glEnable uses; GL_TEXTURE_BIT also restores the parameters of the bound textures.
 #include "gl/draw.h"
+#include "gl/pixel_buffers.h"
 #include "gl/state.h"
 
 using namespace glint::gl;
@@ -148,6 +149,8 @@ GLINT_GL_API void GLAPIENTRY glPushClientAttrib(GLbitfield mask) {
     saved.state = c.client;
     saved.pack = c.pixels.pack;
     saved.unpack = c.pixels.unpack;
+    saved.packBuffer = pixelBuffers(c).pack;
+    saved.unpackBuffer = pixelBuffers(c).unpack;
     c.clientAttribStack.push_back(std::move(saved));
   });
 }
@@ -161,6 +164,8 @@ GLINT_GL_API void GLAPIENTRY glPopClientAttrib(void) {
     if (saved.mask & GL_CLIENT_PIXEL_STORE_BIT) {
       c.pixels.pack = saved.pack;
       c.pixels.unpack = saved.unpack;
+      pixelBuffers(c).pack = saved.packBuffer;
+      pixelBuffers(c).unpack = saved.unpackBuffer;
     }
     if (saved.mask & GL_CLIENT_VERTEX_ARRAY_BIT) c.client = saved.state;
   });

@@ -470,6 +470,8 @@ struct SavedClientAttribs {
   GLbitfield mask = 0;
   ClientAttribs state;
   PixelStoreModes pack, unpack;
+  // GL 2.1 state tables: the pixel-buffer bindings belong to the pixel-store group too.
+  std::shared_ptr<BufferObject> packBuffer, unpackBuffer;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -573,6 +575,8 @@ struct GlContext {
   std::shared_ptr<void> shaderPrivate;
   // GL 3.x buffer bindings (uniform, copy, transform feedback) and uniform-block state (buffer_state.h).
   std::shared_ptr<void> bufferPrivate;
+  // GL 2.1 pixel buffer objects: the PIXEL_PACK / PIXEL_UNPACK bindings (pixel_buffers.h).
+  std::shared_ptr<void> pixelBufferPrivate;
 
   // -- occlusion queries (GL 1.5 section 4.1.6A, queries.cpp); query objects are per context.
   struct QueryObject {

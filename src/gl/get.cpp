@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "gl/buffer_state.h"
+#include "gl/pixel_buffers.h"
 #include "gl/draw.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
@@ -302,6 +303,7 @@ void getValues(GLenum pname, T* out, Convert convert) {
     if (!queryState(c, pname, r)) {
       r.n = queryShaderState(c, pname, r.v);  // GL 2.x shader state and limits (shader_draw.cpp)
       if (r.n == 0) r.n = queryBufferState(c, pname, r.v);  // GL 3.x buffer bindings (uniform_buffers.cpp)
+      if (r.n == 0) r.n = queryPixelBufferState(c, pname, r.v);  // GL 2.1 pixel buffers (pixel_buffers.cpp)
       if (r.n == 0) return setError(c, GL_INVALID_ENUM);
     }
     for (int i = 0; i < r.n; ++i) out[i] = convert(r.v[i], r.kind);

@@ -23,6 +23,7 @@
 #include "gl/draw.h"
 #include "gl/feedback.h"
 #include "gl/ff_program.h"
+#include "gl/pixel_buffers.h"
 #include "gl/pixel_transfer.h"
 
 using namespace glint::gl;
@@ -442,10 +443,26 @@ void windowPos(float x, float y, float z) {
 // ---------------------------------------------------------------------------------------------
 // Pixel maps
 
+// A pixel command's data read when it is called (compiled or not) from an unpack buffer: the
+// error is recorded at once while compiling (as Mesa's display lists do; the list then holds no
+// data), otherwise it is returned for the command to record in its order of checks.
+GLenum unpackNowError(GlContext& c, GLenum error) {
+  if (error != GL_NO_ERROR && c.compilingList) return setError(c, error), GL_NO_ERROR;
+  return error;
+}
+
 template <class T>
 void pixelMap(GLenum map, GLsizei mapsize, const T* values, double scale) {
+  GlContext* c0 = currentContext();
+  if (!c0) return;
   std::vector<float> copy;
-  if (values && mapsize > 0 && mapsize <= kMaxPixelMapTable) {
+  GLenum bufferError = GL_NO_ERROR;
+  if (mapsize > 0 && mapsize <= kMaxPixelMapTable) {
+    void* p = nullptr;
+    bufferError = unpackNowError(*c0, resolvePixelBytes(*c0, PixelAccess::Unpack, values, uint64_t(mapsize) * sizeof(T), sizeof(T), &p, false));
+    values = static_cast<const T*>(p);
+  }
+  if (values && bufferError == GL_NO_ERROR && mapsize > 0 && mapsize <= kMaxPixelMapTable) {
     const int index = pixelMapIndex(map);
     // Integer forms of the colour maps are normalized (section 3.6.3); index maps take them as is.
     const bool normalize = index >= kMapIToR;
@@ -455,6 +472,8 @@ void pixelMap(GLenum map, GLsizei mapsize, const T* values, double scale) {
   listable([=, copy = std::move(copy)](GlContext& c) {
     if (!beginStateChange(c)) return;
     if (pixelMapIndex(map) < 0) return setError(c, GL_INVALID_ENUM);
+    if (mapsize <= 0 || mapsize > kMaxPixelMapTable) return setError(c, GL_INVALID_VALUE);
+    if (bufferError != GL_NO_ERROR) return setError(c, bufferError);
     if (copy.empty()) return setError(c, GL_INVALID_VALUE);
     if (GLenum e = setPixelMap(c.pixels, map, mapsize, copy.data()); e != GL_NO_ERROR) setError(c, e);
   });
@@ -467,10 +486,14 @@ void getPixelMap(GLenum map, T* values, double scale) {
     const int index = pixelMapIndex(map);
     if (index < 0) return setError(c, GL_INVALID_ENUM);
     const std::vector<float>& m = c.pixels.transfer.maps[size_t(index)];
+    void* p = nullptr;
+    if (GLenum e = resolvePixelBytes(c, PixelAccess::Pack, values, m.size() * sizeof(T), sizeof(T), &p, false)) return setError(c, e);
+    T* out = static_cast<T*>(p);
+    if (!out) return;
     const bool normalized = index >= kMapIToR;
     for (size_t i = 0; i < m.size(); ++i) {
       const double v = normalized ? double(m[i]) * scale : double(m[i]);
-      values[i] = scale == 1.0 ? T(v) : T(std::llround(v));
+      out[i] = scale == 1.0 ? T(v) : T(std::llround(v));
     }
   });
 }
@@ -578,7 +601,13 @@ GLINT_GL_API void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xor
   GlContext* c0 = currentContext();
   if (!c0) return;
   std::vector<Vec4> bits;
-  if (width > 0 && height > 0 && bitmap) {
+  GLenum bufferError = GL_NO_ERROR;
+  if (width > 0 && height > 0) {
+    void* p = nullptr;
+    bufferError = unpackNowError(*c0, resolvePixelImage(*c0, PixelAccess::Unpack, width, height, 1, GL_COLOR_INDEX, GL_BITMAP, false, bitmap, &p));
+    bitmap = static_cast<const GLubyte*>(p);
+  }
+  if (width > 0 && height > 0 && bitmap && bufferError == GL_NO_ERROR) {
     UnpackOptions raw;
     raw.applyTransfer = false;
     raw.indexToRgba = false;
@@ -593,6 +622,8 @@ GLINT_GL_API void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xor
     if (!r.valid) return;  // section 3.7: an invalid raster position ignores glBitmap entirely
     if (c.feedback.renderMode != GL_RENDER) {
       feedbackPixelOp(c.feedback, PixelToken::Bitmap, r.window, r.color, r.texCoord);
+    } else if (bufferError != GL_NO_ERROR) {
+      return setError(c, bufferError);  // Mesa: checked only when drawing, and nothing moves
     } else if (!bits.empty()) {
       auto rect = std::make_shared<PixelRect>();
       rect->mode = RectMode::Bitmap;
@@ -621,7 +652,13 @@ GLINT_GL_API void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum 
   // Unpacked now with the current store modes; the transfer operations apply when executed.
   std::vector<Vec4> groups;
   GLenum error = validateFormatType(format, type);
-  if (error == GL_NO_ERROR && width > 0 && height > 0 && pixels) {
+  GLenum bufferError = GL_NO_ERROR;
+  if (error == GL_NO_ERROR && width > 0 && height > 0) {
+    void* p = nullptr;
+    bufferError = unpackNowError(*c0, resolvePixelImage(*c0, PixelAccess::Unpack, width, height, 1, format, type, false, pixels, &p));
+    pixels = p;
+  }
+  if (error == GL_NO_ERROR && bufferError == GL_NO_ERROR && width > 0 && height > 0 && pixels) {
     UnpackOptions raw;
     raw.applyTransfer = false;
     raw.clampColor = false;
@@ -643,6 +680,7 @@ GLINT_GL_API void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum 
       feedbackPixelOp(c.feedback, PixelToken::DrawPixel, r.window, r.color, r.texCoord);
       return;
     }
+    if (bufferError != GL_NO_ERROR) return setError(c, bufferError);
     if (groups.empty()) return;
     std::vector<Vec4> g = groups;  // a display list may replay the command: keep its copy intact
     transferGroups(c.pixels.transfer, format, g);
@@ -667,7 +705,10 @@ GLINT_GL_API void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsiz
     // GL 3.0 section 4.3.2: reading colour with no read buffer (GL_NONE, or an attachment
     // point with nothing attached) is an error; compatibility contexts keep reading zeros.
     if (kind == PixelKind::Color && fb && coreProfile(c) && !readColorImage(c)) return setError(c, GL_INVALID_OPERATION);
-    if (!fb || !pixels || width == 0 || height == 0) return;
+    if (!fb || width == 0 || height == 0) return;
+    void* out = nullptr;
+    if (GLenum be = resolvePixelImage(c, PixelAccess::Pack, width, height, 1, format, type, false, pixels, &out)) return setError(c, be);
+    if (!out) return;
     flushRendering(c);
     const glint::Image* img = kind == PixelKind::Color ? readColorImage(c) : kind == PixelKind::Stencil ? fb->stencil() : fb->depth();
     std::vector<Vec4> groups = readRect(img, kind == PixelKind::DepthStencil ? PixelKind::Depth : kind, x, y, width, height);
@@ -680,7 +721,7 @@ GLINT_GL_API void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsiz
     PackOptions options;
     const GLenum clamp = c.core30.clampReadColor;
     options.clampColor = clamp == GL_TRUE || (clamp == GL_FIXED_ONLY && !(img && img->format() == glint::Format::RGBA32F));
-    packImage(c.pixels.pack, c.pixels.transfer, width, height, 1, format, type, groups.data(), pixels, &e, options);
+    packImage(c.pixels.pack, c.pixels.transfer, width, height, 1, format, type, groups.data(), out, &e, options);
   });
 }
 

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "gl/draw.h"
+#include "gl/pixel_buffers.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
 
@@ -531,7 +532,14 @@ GLINT_GL_API void GLAPIENTRY glPolygonStipple(const GLubyte* mask) {
   // Unpacked as a 32x32 bitmap at compile time (section 3.6.4 with the unpack store modes).
   std::array<uint32_t, 32> rows{};
   GlContext* c0 = currentContext();
-  if (!c0 || !mask) return;
+  if (!c0) return;
+  void* p = nullptr;
+  if (GLenum e = resolvePixelImage(*c0, PixelAccess::Unpack, 32, 32, 1, GL_COLOR_INDEX, GL_BITMAP, false, mask, &p)) {
+    // Recorded now, compiled or not: the pattern is read at the call (Mesa does the same).
+    return setError(*c0, e);
+  }
+  mask = static_cast<const GLubyte*>(p);
+  if (!mask) return;
   const PixelStoreModes& st = c0->pixels.unpack;
   int rowLength = st.rowLength > 0 ? st.rowLength : 32;
   int rowBytes = (rowLength + 7) / 8;
@@ -555,12 +563,16 @@ GLINT_GL_API void GLAPIENTRY glPolygonStipple(const GLubyte* mask) {
 GLINT_GL_API void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) {
   immediate([=](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
+    void* p = nullptr;
+    if (GLenum e = resolvePixelImage(c, PixelAccess::Pack, 32, 32, 1, GL_COLOR_INDEX, GL_BITMAP, false, mask, &p)) return setError(c, e);
+    GLubyte* out = static_cast<GLubyte*>(p);
+    if (!out) return;
     const PixelStoreModes& st = c.pixels.pack;
     int rowLength = st.rowLength > 0 ? st.rowLength : 32;
     int rowBytes = (rowLength + 7) / 8;
     rowBytes = (rowBytes + st.alignment - 1) / st.alignment * st.alignment;
     for (int y = 0; y < 32; ++y) {
-      GLubyte* row = mask + size_t(y + st.skipRows) * rowBytes;
+      GLubyte* row = out + size_t(y + st.skipRows) * rowBytes;
       // The bits of partly covered bytes outside the pattern are written as 0, as Mesa does
       // (section 4.3.2 leaves them unspecified).
       for (int b = st.skipPixels / 8; b <= (st.skipPixels + 31) / 8; ++b) row[b] = 0;

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "gl/draw.h"
+#include "gl/pixel_buffers.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
 #include "gl/texture_formats.h"
@@ -213,6 +214,12 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
   if (isDepthBase(base) && dims == 3) return setError(c, GL_INVALID_OPERATION);
   if (level < 0 || level >= maxLevelsFor(ti)) return setError(c, GL_INVALID_VALUE);
   if (border < 0 || border > 1) return setError(c, GL_INVALID_VALUE);
+  // The unpack buffer is checked before the size limits, proxies included (Mesa's order).
+  void* src = nullptr;
+  if (GLenum e = resolvePixelImage(c, PixelAccess::Unpack, w, dims >= 2 ? h : 1, dims >= 3 ? d : 1, format, type, dims == 3,
+                                   pixels, &src))
+    return setError(c, e);
+  pixels = src;
   int maxSize = maxSizeFor(ti) >> level;
   if (!validSize(w, border, std::max(1, maxSize)) || (dims >= 2 && !validSize(h, border, std::max(1, maxSize))) ||
       (dims >= 3 && !validSize(d, border, std::max(1, maxSize))))
@@ -242,7 +249,7 @@ void texImage(GlContext& c, int dims, GLenum target, GLint level, GLint internal
   info.border = 0;
   std::vector<glint::Vec4> texels;
   const CoreTexFormat* core = coreTexFormat(GLenum(internalFormat));
-  if (pixels || c.client.arrays.elementArrayBuffer) {
+  if (pixels) {
     GLenum err = GL_NO_ERROR;
     // Section 3.8.1: SKIP_IMAGES and IMAGE_HEIGHT apply to 3D images only.
     UnpackOptions o = unpackOptionsFor(core, dims);
@@ -288,6 +295,10 @@ void texSubImage(GlContext& c, int dims, GLenum target, GLint level, GLint xoff,
   if (level >= t->texture.levelCount() || t->texture.level(level, face).empty()) return setError(c, GL_INVALID_OPERATION);
   if (dims < 2) yoff = 0, h = 1;
   if (dims < 3) zoff = 0, d = 1;
+  // The unpack buffer is checked before the rectangle (Mesa's order).
+  void* src = nullptr;
+  if (GLenum e = resolvePixelImage(c, PixelAccess::Unpack, w, h, d, format, type, dims == 3, pixels, &src)) return setError(c, e);
+  pixels = src;
   int b = info.border;
   // 64-bit sums: an offset near INT_MAX plus the width must not wrap around into the level.
   if (w < 0 || h < 0 || d < 0 || xoff < -b || int64_t(xoff) + w > info.width - b ||
@@ -295,7 +306,7 @@ void texSubImage(GlContext& c, int dims, GLenum target, GLint level, GLint xoff,
       (dims >= 3 && (zoff < -b || int64_t(zoff) + d > info.depth - b)))
     return setError(c, GL_INVALID_VALUE);
   if (!formatsAgree(info.internalFormat, format)) return setError(c, GL_INVALID_OPERATION);
-  if (w == 0 || h == 0 || d == 0) return;
+  if (w == 0 || h == 0 || d == 0 || !pixels) return;
   std::vector<glint::Vec4> texels;
   GLenum err = GL_NO_ERROR;
   const CoreTexFormat* core = coreTexFormat(info.internalFormat);
@@ -473,24 +484,34 @@ void imageCommand(GLenum target, F&& f) {
   if (isProxy(target)) return immediate(f);
   listable(std::forward<F>(f));
 }
-// Copies the client image now so a display list holds it (unpacked again at execution with the
-// same store modes, which are saved with it).
+// Copies the client image (or the bound unpack buffer's bytes) now so a display list holds it
+// (unpacked again at execution with the same store modes, which are saved with it, and no
+// unpack buffer: ARB_pixel_buffer_object reads the buffer when the list is compiled). A buffer
+// access that fails records its error now and compiles the command with no image, as Mesa does.
 struct ClientImage {
   std::shared_ptr<std::vector<uint8_t>> bytes;
   PixelStoreModes store;
+  bool fromBuffer = false;
 };
 ClientImage captureImage(int w, int h, int d, GLenum format, GLenum type, const void* pixels, bool image3D = false) {
   GlContext* c = currentContext();
   ClientImage img;
-  if (!c || !pixels || !c->compilingList || validateFormatType(format, type) != GL_NO_ERROR) return img;
-  size_t n = pixelImageExtent(c->pixels.unpack, std::max(w, 0), std::max(h, 0), std::max(d, 0), format, type, image3D);
-  img.bytes = std::make_shared<std::vector<uint8_t>>(static_cast<const uint8_t*>(pixels), static_cast<const uint8_t*>(pixels) + n);
+  if (!c || !c->compilingList || validateFormatType(format, type) != GL_NO_ERROR) return img;
+  w = std::max(w, 0), h = std::max(h, 0), d = std::max(d, 0);
+  img.fromBuffer = pixelBufferBound(*c, PixelAccess::Unpack);
+  void* src = nullptr;
+  if (GLenum e = resolvePixelImage(*c, PixelAccess::Unpack, w, h, d, format, type, image3D, pixels, &src)) return setError(*c, e), img;
+  if (!src) return img;
+  size_t n = pixelImageExtent(c->pixels.unpack, w, h, d, format, type, image3D);
+  img.bytes = std::make_shared<std::vector<uint8_t>>(static_cast<const uint8_t*>(src), static_cast<const uint8_t*>(src) + n);
   img.store = c->pixels.unpack;
   return img;
 }
 template <class F>
 void withImage(GlContext& c, const ClientImage& img, const void* pixels, F&& f) {
-  if (!img.bytes) return f(pixels);
+  if (!img.bytes && !img.fromBuffer) return f(pixels);
+  UnpackBufferSuspension noBuffer(c);
+  if (!img.bytes) return f(nullptr);
   PixelStoreModes saved = c.pixels.unpack;
   c.pixels.unpack = img.store;
   f(img.bytes->data());
@@ -653,6 +674,11 @@ GLINT_GL_API void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum fo
     flushRendering(c);
     const glint::Image& img = t->texture.level(level, face);
     if (img.empty()) return;
+    void* out = nullptr;
+    if (GLenum e = resolvePixelImage(c, PixelAccess::Pack, img.width(), img.height(), img.depth(), format, type,
+                                     target == GL_TEXTURE_3D, pixels, &out))
+      return setError(c, e);
+    if (!out) return;
     std::vector<glint::Vec4> px(size_t(img.width()) * img.height() * img.depth());
     size_t i = 0;
     for (int z = 0; z < img.depth(); ++z)
@@ -665,7 +691,7 @@ GLINT_GL_API void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum fo
     o.integerSigned = core && core->kind == TexelKind::Int;
     o.clampColor = !(core && (core->kind == TexelKind::Float || core->kind == TexelKind::Snorm));
     GLenum err = GL_NO_ERROR;
-    if (!packImage(c.pixels.pack, c.pixels.transfer, img.width(), img.height(), img.depth(), format, type, px.data(), pixels, &err, o))
+    if (!packImage(c.pixels.pack, c.pixels.transfer, img.width(), img.height(), img.depth(), format, type, px.data(), out, &err, o))
       setError(c, err);
   });
 }

@@ -11,6 +11,7 @@
 #include "gl/buffer_state.h"
 #include "gl/draw.h"
 #include "gl/fbo_core.h"
+#include "gl/pixel_buffers.h"
 #include "gl/shader_state.h"
 
 namespace glint::gl {
@@ -27,11 +28,12 @@ std::shared_ptr<BufferObject>* extraBufferBinding(GlContext& c, GLenum target) {
     case GL_COPY_READ_BUFFER: return &b.copyReadBuffer;
     case GL_COPY_WRITE_BUFFER: return &b.copyWriteBuffer;
     case GL_TRANSFORM_FEEDBACK_BUFFER: return &b.transformFeedbackBuffer;
-    default: return nullptr;
+    default: return pixelBufferBinding(c, target);  // GL 2.1 PIXEL_PACK / PIXEL_UNPACK
   }
 }
 
 void unbindDeletedBuffer(GlContext& c, const BufferObject* buffer) {
+  unbindDeletedPixelBuffer(c, buffer);
   if (!c.bufferPrivate) return;
   BufferState& b = bufferState(c);
   for (std::shared_ptr<BufferObject>* p : {&b.uniformBuffer, &b.copyReadBuffer, &b.copyWriteBuffer, &b.transformFeedbackBuffer})
