@@ -459,7 +459,8 @@ void pixelMap(GLenum map, GLsizei mapsize, const T* values, double scale) {
   GLenum bufferError = GL_NO_ERROR;
   if (mapsize > 0 && mapsize <= kMaxPixelMapTable) {
     void* p = nullptr;
-    bufferError = unpackNowError(*c0, resolvePixelBytes(*c0, PixelAccess::Unpack, values, uint64_t(mapsize) * sizeof(T), sizeof(T), &p, false));
+    const uint64_t bytes = uint64_t(mapsize) * sizeof(T);
+    bufferError = unpackNowError(*c0, resolvePixelBytes(*c0, PixelAccess::Unpack, values, bytes, sizeof(T), &p, false));
     values = static_cast<const T*>(p);
   }
   if (values && bufferError == GL_NO_ERROR && mapsize > 0 && mapsize <= kMaxPixelMapTable) {
@@ -487,7 +488,8 @@ void getPixelMap(GLenum map, T* values, double scale) {
     if (index < 0) return setError(c, GL_INVALID_ENUM);
     const std::vector<float>& m = c.pixels.transfer.maps[size_t(index)];
     void* p = nullptr;
-    if (GLenum e = resolvePixelBytes(c, PixelAccess::Pack, values, m.size() * sizeof(T), sizeof(T), &p, false)) return setError(c, e);
+    if (GLenum e = resolvePixelBytes(c, PixelAccess::Pack, values, m.size() * sizeof(T), sizeof(T), &p, false))
+      return setError(c, e);
     T* out = static_cast<T*>(p);
     if (!out) return;
     const bool normalized = index >= kMapIToR;
@@ -604,7 +606,8 @@ GLINT_GL_API void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xor
   GLenum bufferError = GL_NO_ERROR;
   if (width > 0 && height > 0) {
     void* p = nullptr;
-    bufferError = unpackNowError(*c0, resolvePixelImage(*c0, PixelAccess::Unpack, width, height, 1, GL_COLOR_INDEX, GL_BITMAP, false, bitmap, &p));
+    bufferError = unpackNowError(
+        *c0, resolvePixelImage(*c0, PixelAccess::Unpack, width, height, 1, GL_COLOR_INDEX, GL_BITMAP, false, bitmap, &p));
     bitmap = static_cast<const GLubyte*>(p);
   }
   if (width > 0 && height > 0 && bitmap && bufferError == GL_NO_ERROR) {
@@ -655,7 +658,8 @@ GLINT_GL_API void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum 
   GLenum bufferError = GL_NO_ERROR;
   if (error == GL_NO_ERROR && width > 0 && height > 0) {
     void* p = nullptr;
-    bufferError = unpackNowError(*c0, resolvePixelImage(*c0, PixelAccess::Unpack, width, height, 1, format, type, false, pixels, &p));
+    bufferError =
+        unpackNowError(*c0, resolvePixelImage(*c0, PixelAccess::Unpack, width, height, 1, format, type, false, pixels, &p));
     pixels = p;
   }
   if (error == GL_NO_ERROR && bufferError == GL_NO_ERROR && width > 0 && height > 0 && pixels) {
@@ -707,7 +711,8 @@ GLINT_GL_API void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsiz
     if (kind == PixelKind::Color && fb && coreProfile(c) && !readColorImage(c)) return setError(c, GL_INVALID_OPERATION);
     if (!fb || width == 0 || height == 0) return;
     void* out = nullptr;
-    if (GLenum be = resolvePixelImage(c, PixelAccess::Pack, width, height, 1, format, type, false, pixels, &out)) return setError(c, be);
+    if (GLenum be = resolvePixelImage(c, PixelAccess::Pack, width, height, 1, format, type, false, pixels, &out))
+      return setError(c, be);
     if (!out) return;
     flushRendering(c);
     const glint::Image* img = kind == PixelKind::Color ? readColorImage(c) : kind == PixelKind::Stencil ? fb->stencil() : fb->depth();

@@ -564,7 +564,8 @@ GLINT_GL_API void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) {
   immediate([=](GlContext& c) {
     if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
     void* p = nullptr;
-    if (GLenum e = resolvePixelImage(c, PixelAccess::Pack, 32, 32, 1, GL_COLOR_INDEX, GL_BITMAP, false, mask, &p)) return setError(c, e);
+    if (GLenum e = resolvePixelImage(c, PixelAccess::Pack, 32, 32, 1, GL_COLOR_INDEX, GL_BITMAP, false, mask, &p))
+      return setError(c, e);
     GLubyte* out = static_cast<GLubyte*>(p);
     if (!out) return;
     const PixelStoreModes& st = c.pixels.pack;

@@ -297,7 +297,8 @@ void texSubImage(GlContext& c, int dims, GLenum target, GLint level, GLint xoff,
   if (dims < 3) zoff = 0, d = 1;
   // The unpack buffer is checked before the rectangle (Mesa's order).
   void* src = nullptr;
-  if (GLenum e = resolvePixelImage(c, PixelAccess::Unpack, w, h, d, format, type, dims == 3, pixels, &src)) return setError(c, e);
+  if (GLenum e = resolvePixelImage(c, PixelAccess::Unpack, w, h, d, format, type, dims == 3, pixels, &src))
+    return setError(c, e);
   pixels = src;
   int b = info.border;
   // 64-bit sums: an offset near INT_MAX plus the width must not wrap around into the level.
@@ -500,7 +501,8 @@ ClientImage captureImage(int w, int h, int d, GLenum format, GLenum type, const 
   w = std::max(w, 0), h = std::max(h, 0), d = std::max(d, 0);
   img.fromBuffer = pixelBufferBound(*c, PixelAccess::Unpack);
   void* src = nullptr;
-  if (GLenum e = resolvePixelImage(*c, PixelAccess::Unpack, w, h, d, format, type, image3D, pixels, &src)) return setError(*c, e), img;
+  if (GLenum e = resolvePixelImage(*c, PixelAccess::Unpack, w, h, d, format, type, image3D, pixels, &src))
+    return setError(*c, e), img;
   if (!src) return img;
   size_t n = pixelImageExtent(c->pixels.unpack, w, h, d, format, type, image3D);
   img.bytes = std::make_shared<std::vector<uint8_t>>(static_cast<const uint8_t*>(src), static_cast<const uint8_t*>(src) + n);

@@ -1,7 +1,8 @@
-// Pixel buffer objects through the drop-in's C ABI (src/gl/pixel_buffers.cpp): what the oracle
-// program errors_pbo cannot compare with Mesa because Mesa differs - a failed access changes
-// nothing (Mesa reallocates the texture level first), a bitmap needs its last partial byte inside
-// the buffer (Mesa's bound stops one byte short) - and the exact edges of an access.
+// Pixel buffer objects through the drop-in's C ABI (src/gl/pixel_buffers.cpp), beside the oracle
+// programs errors_pbo / pbo_upload_readback: a failed access changes nothing, an access may end
+// exactly at the store's end, a bitmap needs its last partial byte inside the buffer (Mesa's
+// bound stops one byte short, so no oracle can compare it), pack writes touch only the image's
+// bytes, and with no current context nothing is read through the offsets.
 #include <gtest/gtest.h>
 
 #define GL_GLEXT_PROTOTYPES
@@ -18,7 +19,8 @@ namespace {
 
 using glint::test::dropInLibrary;
 
-const void* offset(size_t n) { return reinterpret_cast<const void*>(n); }
+// A buffer offset in a pixel command's pointer argument.
+void* offset(size_t n) { return reinterpret_cast<void*>(n); }
 
 class GlPixelBuffers : public ::testing::Test {
  protected:
@@ -123,8 +125,8 @@ TEST_F(GlPixelBuffers, NoContextDoesNothing) {
   GL(glBitmap)(4, 4, 0, 0, 0, 0, static_cast<const GLubyte*>(offset(4)));
   GL(glPolygonStipple)(static_cast<const GLubyte*>(offset(4)));
   GL(glPixelMapfv)(GL_PIXEL_MAP_R_TO_R, 4, static_cast<const GLfloat*>(offset(4)));
-  GL(glGetPixelMapfv)(GL_PIXEL_MAP_R_TO_R, static_cast<GLfloat*>(const_cast<void*>(offset(4))));
-  GL(glReadPixels)(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, const_cast<void*>(offset(4)));
+  GL(glGetPixelMapfv)(GL_PIXEL_MAP_R_TO_R, static_cast<GLfloat*>(offset(4)));
+  GL(glReadPixels)(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, offset(4));
   ASSERT_TRUE(GL(OSMesaMakeCurrent)(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize));
   EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
 }
