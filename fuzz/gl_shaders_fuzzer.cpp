@@ -4,7 +4,8 @@
 // shaders and programs (a catalogue of valid sources for every stage, mutated at random),
 // uniforms (hostile values: NaN, INT_MAX, zero divisors, out-of-range array indices),
 // framebuffer and renderbuffer objects, blits and buffer clears, textures of the GL 3 formats,
-// samplers, queries, fences, and instanced / base-vertex / restart draws. gl_fuzzer.cpp covers
+// samplers, queries, fences, instanced / base-vertex / restart draws, and the pixel calls through
+// pixel pack / unpack buffers (pixelBufferOps). gl_fuzzer.cpp covers
 // the GL 1.x calls. The first bytes choose the context: compatibility, or a core profile 3.3 or
 // 4.5 (OSMesaCreateContextAttribs). Calls the library lacks are skipped (found with dlsym).
 //
