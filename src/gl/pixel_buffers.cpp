@@ -2,6 +2,8 @@
 // calls (see pixel_buffers.h).
 #include "gl/pixel_buffers.h"
 
+#include <algorithm>
+
 #include "gl/pixel_transfer.h"
 
 namespace glint::gl {
@@ -86,6 +88,14 @@ GLenum resolvePixelImage(GlContext& c, PixelAccess access, int w, int h, int d, 
     return GL_NO_ERROR;
   }
   const PixelStoreModes& store = access == PixelAccess::Pack ? c.pixels.pack : c.pixels.unpack;
+  // Store modes up to INT_MAX could wrap pixelImageExtent's 64-bit sums around to a small extent;
+  // an upper bound in double (16 bytes a group at most) catches every extent no buffer can hold.
+  if (w > 0 && h > 0 && d > 0) {
+    const double rowBytes = (double(std::max(store.rowLength, w)) + store.skipPixels) * 16.0 + store.alignment;
+    const double images = image3D ? double(store.skipImages) + d : 1.0;
+    const double rows = (image3D ? double(std::max(store.imageHeight, h)) : double(h)) * images + store.skipRows;
+    if (rows * rowBytes > 0x1p62) return GL_INVALID_OPERATION;
+  }
   const size_t extent = pixelImageExtent(store, w, h, d, format, type, image3D);
   return resolvePixelBytes(c, access, pointer, extent, type == GL_BITMAP ? 1 : typeAlignment(type), out);
 }

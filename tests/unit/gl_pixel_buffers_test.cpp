@@ -91,6 +91,24 @@ TEST_F(GlPixelBuffers, BitmapNeedsItsLastPartialByte) {
   EXPECT_EQ(error(), GLenum(GL_INVALID_OPERATION));
 }
 
+TEST_F(GlPixelBuffers, StoreModesThatOverflowTheExtentAreRejected) {
+  // Row length and image height near INT_MAX: the image's byte extent passes 2^64, which must
+  // not wrap around to a small extent that fits the 64-byte buffer.
+  GLuint tex = 0;
+  GL(glGenTextures)(1, &tex);
+  GL(glBindTexture)(GL_TEXTURE_3D, tex);
+  unpackBuffer(std::vector<uint8_t>(64, 1));
+  GL(glPixelStorei)(GL_UNPACK_ROW_LENGTH, 0x7fffffff);
+  GL(glPixelStorei)(GL_UNPACK_IMAGE_HEIGHT, 0x7fffffff);
+  GL(glTexImage3D)(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 3, 0, GL_RGBA, GL_FLOAT, nullptr);
+  EXPECT_EQ(error(), GLenum(GL_INVALID_OPERATION));
+  // A 2D image ignores IMAGE_HEIGHT: with the default row length it fits.
+  GL(glPixelStorei)(GL_UNPACK_ROW_LENGTH, 0);
+  GL(glTexImage2D)(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
+  GL(glDeleteTextures)(1, &tex);
+}
+
 TEST_F(GlPixelBuffers, ReadPixelsIntoAPackBufferWritesOnlyTheImage) {
   GL(glClearColor)(1.0f, 0.0f, 0.0f, 1.0f);
   GL(glClear)(GL_COLOR_BUFFER_BIT);
