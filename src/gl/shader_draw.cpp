@@ -46,9 +46,10 @@ VertexAttribute genericStream(GlContext& c, const GenericArray& a) {
   va.normalized = a.normalized;
   va.stride = a.stride ? a.stride : a.size * typeBytes(a.type);
   if (a.buffer) {
-    const size_t offset = reinterpret_cast<uintptr_t>(a.pointer);
-    va.data = a.buffer->data.data() + offset;
-    va.sizeBytes = offset < a.buffer->data.size() ? a.buffer->data.size() - offset : 0;
+    // An offset past the store reads nothing (and forms no pointer past it: UBSan).
+    const size_t offset = reinterpret_cast<uintptr_t>(a.pointer), size = a.buffer->data.size();
+    va.data = a.buffer->data.data() + (offset <= size ? offset : 0);
+    va.sizeBytes = offset < size ? size - offset : 0;
   } else {
     va.data = a.pointer;
     va.sizeBytes = kUnboundedClientBytes;
