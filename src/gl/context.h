@@ -488,6 +488,8 @@ struct SavedClientAttribs {
   GLbitfield mask = 0;
   ClientAttribs state;
   PixelStoreModes pack, unpack;
+  // GL 2.1 state tables: the pixel-buffer bindings belong to the pixel-store group too.
+  std::shared_ptr<BufferObject> packBuffer, unpackBuffer;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -599,6 +601,8 @@ struct GlContext {
   bool debugOutput = false;             // GL_DEBUG_OUTPUT (off: OSMesa contexts are not debug contexts)
   bool debugOutputSynchronous = false;  // GL_DEBUG_OUTPUT_SYNCHRONOUS (messages are always synchronous)
   std::shared_ptr<struct DebugMessageState> debugMessages;
+  // GL 2.1 pixel buffer objects: the PIXEL_PACK / PIXEL_UNPACK bindings (pixel_buffers.h).
+  std::shared_ptr<void> pixelBufferPrivate;
 
   // -- occlusion queries (GL 1.5 section 4.1.6A, queries.cpp); query objects are per context.
   struct QueryObject {
