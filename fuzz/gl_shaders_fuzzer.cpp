@@ -82,10 +82,15 @@ using glint::fuzz::Reader;
   X(glBeginTransformFeedback) X(glEndTransformFeedback) X(glPauseTransformFeedback) X(glResumeTransformFeedback)  \
   X(glGenTransformFeedbacks) X(glDeleteTransformFeedbacks) X(glBindTransformFeedback) X(glIsTransformFeedback)    \
   X(glDrawTransformFeedback) X(glDrawTransformFeedbackInstanced) X(glDrawTransformFeedbackStream)                \
-  X(glTexImage1D) X(glTexSubImage1D) X(glTexSubImage3D) X(glGetTexImage)                                          \
+  X(glTexImage1D) X(glTexSubImage1D) X(glGetTexImage)                                                              \
   X(glDrawPixels) X(glBitmap) X(glPolygonStipple) X(glGetPolygonStipple) X(glPixelMapfv) X(glPixelMapuiv)       \
   X(glPixelMapusv) X(glGetPixelMapfv) X(glGetPixelMapuiv) X(glGetPixelMapusv) X(glCompressedTexImage2D)          \
-  X(glGetCompressedTexImage) X(glWindowPos2i)
+  X(glGetCompressedTexImage) X(glWindowPos2i) X(glBufferStorage) X(glCreateBuffers) X(glNamedBufferData)       \
+  X(glNamedBufferStorage) X(glNamedBufferSubData) X(glGetNamedBufferSubData) X(glCopyNamedBufferSubData)         \
+  X(glMapNamedBufferRange) X(glUnmapNamedBuffer) X(glGetNamedBufferParameteriv) X(glInvalidateBufferSubData)     \
+  X(glDebugMessageCallback) X(glDebugMessageControl) X(glDebugMessageInsert) X(glGetDebugMessageLog)              \
+  X(glPushDebugGroup) X(glPopDebugGroup) X(glObjectLabel) X(glGetObjectLabel) X(glObjectPtrLabel)                \
+  X(glProgramUniform4fv) X(glProgramUniformMatrix4fv) X(glProgramUniform1i)
 
 struct Gl {
 #define GLINT_FUZZ_DECLARE(name) decltype(&::name) name = nullptr;
@@ -108,7 +113,12 @@ constexpr GLenum kEnums[] = {
     GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, GL_UNIFORM_BUFFER, GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER,
     GL_PIXEL_PACK_BUFFER, GL_PIXEL_UNPACK_BUFFER, GL_TEXTURE_BUFFER, GL_TRANSFORM_FEEDBACK_BUFFER, GL_STATIC_DRAW,
     GL_DYNAMIC_DRAW, GL_STREAM_READ, GL_READ_ONLY, GL_WRITE_ONLY, GL_READ_WRITE, GL_BUFFER_SIZE, GL_BUFFER_MAPPED,
-    GL_BUFFER_USAGE,
+    GL_BUFFER_USAGE, GL_BUFFER_IMMUTABLE_STORAGE, GL_BUFFER_STORAGE_FLAGS,
+    // Debug output: sources, types, severities, object identifiers.
+    GL_DONT_CARE, GL_DEBUG_SOURCE_API, GL_DEBUG_SOURCE_APPLICATION, GL_DEBUG_SOURCE_THIRD_PARTY, GL_DEBUG_TYPE_ERROR,
+    GL_DEBUG_TYPE_OTHER, GL_DEBUG_TYPE_MARKER, GL_DEBUG_TYPE_PUSH_GROUP, GL_DEBUG_SEVERITY_HIGH, GL_DEBUG_SEVERITY_LOW,
+    GL_DEBUG_SEVERITY_NOTIFICATION, GL_BUFFER, GL_SHADER, GL_PROGRAM, GL_VERTEX_ARRAY, GL_QUERY, GL_SAMPLER,
+    GL_TRANSFORM_FEEDBACK, GL_FRAMEBUFFER, GL_RENDERBUFFER, GL_DISPLAY_LIST, GL_PROGRAM_PIPELINE,
     // Types.
     GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE,
     GL_HALF_FLOAT, GL_INT_2_10_10_10_REV, GL_UNSIGNED_INT_2_10_10_10_REV, GL_UNSIGNED_INT_24_8,
@@ -540,6 +550,77 @@ void bufferOps(Reader& in, ClientMemory& m, int op) {
     case 6:
       CALL(glCopyBufferSubData, target, in.enumeration(), bufferOffset(in), bufferOffset(in), clientSize(in));
       break;
+    case 9: {  // immutable storage (GL 4.4), any flags
+      const std::uint8_t s = in.byte();
+      const GLbitfield flags = GLbitfield(in.byte()) | (GLbitfield(in.byte()) << 8) | (s % 16 == 0 ? GLbitfield(in.u32()) : 0);
+      if (s % 2) CALL(glBufferStorage, target, clientSize(in), s % 4 == 1 ? nullptr : m.arrays.data(), flags);
+      else CALL(glNamedBufferStorage, pickName(in, m), clientSize(in), s % 4 == 0 ? nullptr : m.arrays.data(), flags);
+      break;
+    }
+    case 10: {  // direct state access (GL 4.5) on any name
+      const GLuint name = pickName(in, m);
+      switch (in.byte() % 8) {
+        case 0: {
+          GLuint created = 0;
+          CALL(glCreateBuffers, 1, &created);
+          remember(m, in, created);
+          break;
+        }
+        case 1: CALL(glNamedBufferData, name, clientSize(in), in.byte() % 2 ? nullptr : m.arrays.data(), in.enumeration()); break;
+        case 2: CALL(glNamedBufferSubData, name, bufferOffset(in), clientSize(in), m.arrays.data()); break;
+        case 3: CALL(glGetNamedBufferSubData, name, bufferOffset(in), clientSize(in), m.pixels.data()); break;
+        case 4: CALL(glCopyNamedBufferSubData, name, pickName(in, m), bufferOffset(in), bufferOffset(in), clientSize(in)); break;
+        case 5: {  // map, write through the mapping as far as it reaches, unmap
+          const GLsizeiptr length = clientSize(in);
+          void* p = gl.glMapNamedBufferRange ? gl.glMapNamedBufferRange(name, bufferOffset(in), length, GLbitfield(in.byte()) | GLbitfield(in.byte()) << 8) : nullptr;
+          if (p && length > 0) std::memset(p, in.byte(), std::min(std::size_t(length), kMaxClientBytes));
+          if (in.byte() % 4 && gl.glUnmapNamedBuffer) (void)gl.glUnmapNamedBuffer(name);
+          break;
+        }
+        case 6: CALL(glGetNamedBufferParameteriv, name, in.enumeration(), m.ints.data()); break;
+        default: CALL(glInvalidateBufferSubData, name, bufferOffset(in), clientSize(in)); break;
+      }
+      break;
+    }
+    case 11: {  // debug output (GL 4.3): messages, filters, groups, labels; lengths within the harness's text
+      const GLsizei length = GLsizei(in.byte() % 8 == 0 ? -1 : in.anyInt() % GLint(m.text.size()));
+      const char* text = m.text.data();
+      m.text.back() = '\0';
+      switch (in.byte() % 10) {
+        case 0: CALL(glEnable, in.byte() % 2 ? GL_DEBUG_OUTPUT : GL_DEBUG_OUTPUT_SYNCHRONOUS); break;
+        case 1: CALL(glDebugMessageInsert, in.enumeration(), in.enumeration(), in.u32(), in.enumeration(), length, text); break;
+        case 2: {
+          const GLsizei count = GLsizei(in.anyInt() % GLint(m.ints.size()));
+          CALL(glDebugMessageControl, in.enumeration(), in.enumeration(), in.enumeration(), count,
+               reinterpret_cast<const GLuint*>(m.ints.data()), GLboolean(in.byte() % 2));
+          break;
+        }
+        case 3: {
+          const GLsizei bufSize = GLsizei(in.anyInt() % GLint(m.text.size() + 1));
+          CALL(glGetDebugMessageLog, GLuint(in.byte() % 32), bufSize, reinterpret_cast<GLenum*>(m.ints.data()),
+               reinterpret_cast<GLenum*>(m.ints.data() + 32), reinterpret_cast<GLuint*>(m.ints.data() + 64),
+               reinterpret_cast<GLenum*>(m.ints.data() + 96), m.ints.data() + 128, in.byte() % 4 ? m.text.data() : nullptr);
+          break;
+        }
+        case 4: CALL(glPushDebugGroup, in.enumeration(), in.u32(), length, text); break;
+        case 5: CALL(glPopDebugGroup); break;
+        case 6: CALL(glObjectLabel, in.enumeration(), pickName(in, m), length, in.byte() % 4 ? text : nullptr); break;
+        case 7: {
+          GLsizei written = 0;
+          CALL(glGetObjectLabel, in.enumeration(), pickName(in, m), GLsizei(in.anyInt() % GLint(m.text.size() + 1)),
+               &written, in.byte() % 4 ? m.text.data() : nullptr);
+          break;
+        }
+        case 8: CALL(glObjectPtrLabel, m.syncs[in.byte() % m.syncs.size()], length, text); break;
+        default: {  // uniforms of a program that need not be current (GL 4.1)
+          const GLsizei count = GLsizei(in.anyInt() % 64);
+          if (in.byte() % 2) CALL(glProgramUniform4fv, pickName(in, m), in.anyInt() % 64, count, m.floats.data());
+          else if (in.byte() % 2) CALL(glProgramUniformMatrix4fv, pickName(in, m), in.anyInt() % 64, count, GLboolean(in.byte() % 2), m.floats.data());
+          else CALL(glProgramUniform1i, pickName(in, m), in.anyInt() % 64, in.anyInt());
+        }
+      }
+      break;
+    }
     case 7:
       if (in.byte() % 2)
         CALL(glBindBufferBase, target, GLuint(in.anyInt()), pickName(in, m));
@@ -1045,7 +1126,7 @@ void runOp(Reader& in, ClientMemory& m) {
   const std::uint8_t op = in.byte();
   switch (op % 7) {
     case 0: shaderOps(in, m, in.byte() % 5); break;
-    case 1: bufferOps(in, m, in.byte() % 9); break;
+    case 1: bufferOps(in, m, in.byte() % 12); break;
     case 2: attributeOps(in, m, in.byte() % 8); break;
     case 3: drawOps(in, m, in.byte() % 8); break;
     case 4: textureOps(in, m, in.byte() % 12); break;

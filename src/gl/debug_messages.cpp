@@ -14,6 +14,7 @@
 #include "gl/fbo_core.h"
 #include "gl/shader_state.h"
 #include "gl/texture_core.h"
+#include "gl/transform_feedback.h"
 
 namespace glint::gl {
 namespace {
@@ -145,9 +146,7 @@ std::string* objectLabel(GlContext& c, GLenum identifier, GLuint name) {
       if (name != 0 && it != c.queries.end()) label = &it->second.label;
       break;
     }
-    case GL_TRANSFORM_FEEDBACK:
-      if (name == 0) label = &debugMessageState(c).defaultTransformFeedbackLabel;
-      break;
+    case GL_TRANSFORM_FEEDBACK: label = shared(transformFeedbackState(c).objects); break;  // 0 is the default object
     case GL_PROGRAM_PIPELINE: break;  // glint has no program pipeline objects (GL 4.1)
     case GL_DISPLAY_LIST:
       // A compatibility-profile name space (GL 4.3 compatibility table 20.4).

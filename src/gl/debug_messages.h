@@ -64,7 +64,6 @@ struct DebugMessageState {
   const void* userParam = nullptr;
   std::deque<DebugMessage> log;
   std::vector<DebugGroup> groups = std::vector<DebugGroup>(1);
-  std::string defaultTransformFeedbackLabel;  // transform feedback object 0 (the only one)
 };
 
 // The context's debug state, created on first use.

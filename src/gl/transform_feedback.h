@@ -38,6 +38,7 @@ struct FeedbackObject {
   std::array<int64_t, kMaxTransformFeedbackBuffers> written{};  // bytes written past each binding's start
   uint64_t primitivesWritten = 0;  // since glBeginTransformFeedback
   uint64_t drawVertices = 0;       // glDrawTransformFeedback's count: vertices of the last capture
+  std::string label;  // glObjectLabel (GL 4.3 section 20.9, debug_messages.cpp)
 };
 
 struct TransformFeedbackState {

@@ -62,7 +62,13 @@ inline void determinismScene(Device& device, Framebuffer& fb) {
   base.depthStencil.front.depthFail = base.depthStencil.back.depthFail = StencilOp::Invert;
 
   Lcg rng(12345);
-  auto colour = [&](float alpha) { return Vec4(rng.uniform(), rng.uniform(), rng.uniform(), alpha); };
+  // Calls that draw several numbers take them in a fixed order, last argument first: the order
+  // GCC gave the unsequenced arguments these scenes were first written with (the reference
+  // images), now the same for every compiler.
+  auto colour = [&](float alpha) {
+    const float b = rng.uniform(), g = rng.uniform(), r = rng.uniform();
+    return Vec4(r, g, b, alpha);
+  };
   auto vertex = [&](float x, float y, float z, Vec4 c) {
     // Perspective-ish w so interpolation is not affine.
     const float wc = 1.0f + 0.5f * rng.uniform();
@@ -92,7 +98,9 @@ inline void determinismScene(Device& device, Framebuffer& fb) {
     const float s = rng.range(0.01f, 0.12f);
     const Vec4 c = colour(rng.range(0.2f, 0.9f));
     v.push_back(vertex(cx - s, cy - s, z, c));
-    v.push_back(vertex(cx + s, cy - s * 0.3f, z + rng.range(-0.1f, 0.1f), colour(c.w)));
+    const Vec4 c2 = colour(c.w);
+    const float dz = rng.range(-0.1f, 0.1f);
+    v.push_back(vertex(cx + s, cy - s * 0.3f, z + dz, c2));
     v.push_back(vertex(cx + rng.range(-s, s), cy + s, z, c));
   }
   submit(Primitive::Triangles, blended);
@@ -133,13 +141,21 @@ inline void determinismScene(Device& device, Framebuffer& fb) {
   lines.raster.lineWidth = 2.0f;
   for (int i = 0; i < 3500; ++i) {
     const float x = rng.range(-1, 1), y = rng.range(-1, 1);
-    v.push_back(vertex(x, y, rng.range(-1, 1), colour(0.5f)));
-    v.push_back(vertex(x + rng.range(-0.2f, 0.2f), y + rng.range(-0.2f, 0.2f), rng.range(-1, 1), colour(0.5f)));
+    const Vec4 c1 = colour(0.5f);
+    const float z1 = rng.range(-1, 1);
+    v.push_back(vertex(x, y, z1, c1));
+    const Vec4 c2 = colour(0.5f);
+    const float z2 = rng.range(-1, 1), dy = rng.range(-0.2f, 0.2f), dx = rng.range(-0.2f, 0.2f);
+    v.push_back(vertex(x + dx, y + dy, z2, c2));
   }
   submit(Primitive::Lines, lines);
   RenderState points = blended;
   points.raster.pointSize = 3.0f;
-  for (int i = 0; i < 6500; ++i) v.push_back(vertex(rng.range(-1, 1), rng.range(-1, 1), rng.range(-1, 1), colour(0.7f)));
+  for (int i = 0; i < 6500; ++i) {
+    const Vec4 c = colour(0.7f);
+    const float z = rng.range(-1, 1), y = rng.range(-1, 1), x = rng.range(-1, 1);
+    v.push_back(vertex(x, y, z, c));
+  }
   submit(Primitive::Points, points);
 
   // 5. Many small draws of every other type, culling and polygon modes.
@@ -152,7 +168,9 @@ inline void determinismScene(Device& device, Framebuffer& fb) {
     const float cx = rng.range(-0.8f, 0.8f), cy = rng.range(-0.8f, 0.8f), r = rng.range(0.05f, 0.3f);
     for (int k = 0; k < 9; ++k) {
       const float a = 6.2831853f * float(k) / 9.0f;
-      v.push_back(vertex(cx + r * std::cos(a), cy + r * std::sin(a), rng.range(-0.5f, 0.5f), colour(0.6f)));
+      const Vec4 c = colour(0.6f);
+      const float z = rng.range(-0.5f, 0.5f);
+      v.push_back(vertex(cx + r * std::cos(a), cy + r * std::sin(a), z, c));
     }
     submit(p, s);
   }

@@ -73,8 +73,11 @@ TEST(GlslFeedback, NamesResolveToSlotsAndTypes) {
   EXPECT_EQ(f[4].slot, f[3].slot + 2);  // the element is the whole array's third slot
   EXPECT_EQ(f[5].source, glsl::FeedbackVarying::Source::Position);
   // Every varying slot is inside the program's count.
-  for (const glsl::FeedbackVarying& v : f)
-    if (v.source == glsl::FeedbackVarying::Source::Varying) EXPECT_LE(v.slot + v.components, r.program->program().varyingCount);
+  for (const glsl::FeedbackVarying& v : f) {
+    if (v.source == glsl::FeedbackVarying::Source::Varying) {
+      EXPECT_LE(v.slot + v.components, r.program->program().varyingCount);
+    }
+  }
 }
 
 TEST(GlslFeedback, NamesTheStageDoesNotOutputFailTheLink) {
