@@ -58,11 +58,16 @@ for kind in "${which[@]}"; do
   case "$kind" in
     asan)
       if build build-asan address,undefined; then
+        # The viewer test (viewer_xvfb) runs SDL, X11 and D-Bus, whose libraries keep allocations
+        # at exit, some from modules unloaded by then (no stack to suppress them by): it runs
+        # with memory errors checked and leaks not.
         (cd build-asan &&
+          export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 &&
           ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
           LSAN_OPTIONS="suppressions=$lsan_suppressions:print_suppressions=0" \
-          UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-          ctest --output-on-failure -j "$jobs" -LE 'fuzz|sanitize')
+          ctest --output-on-failure -j "$jobs" -LE 'fuzz|sanitize' -E '^viewer_xvfb$' &&
+          ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 \
+          ctest --output-on-failure -j "$jobs" -R '^viewer_xvfb$')
         rc=$?
         result[asan]=$([ $rc -eq 0 ] && echo passed || echo "FAILED (see build-asan/Testing/Temporary/LastTest.log)")
       else
