@@ -561,6 +561,22 @@ void getAttachmentParameter(GlContext& c, GLenum target, GLenum attachment, GLen
 
 // -- renderbuffers
 
+}  // namespace
+
+void glint::gl::detachFromBoundFramebuffers(GlContext& c, GLenum type, GLuint name) {
+  for (GLuint bound : {c.boundFramebuffer, c.core30.readFramebuffer}) {
+    auto it = bound ? c.framebuffers.find(bound) : c.framebuffers.end();
+    if (it == c.framebuffers.end() || !it->second) continue;
+    FramebufferObject& f = *it->second;
+    for (FramebufferAttachment& a : f.color)
+      if (a.type == type && a.name == name) a = {};
+    for (FramebufferAttachment* a : {&f.depth, &f.stencil})
+      if (a->type == type && a->name == name) *a = {};
+  }
+}
+
+namespace {
+
 void genRenderbuffers(GlContext& c, GLsizei n, GLuint* renderbuffers) {
   if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION);
   if (n < 0) return setError(c, GL_INVALID_VALUE);
@@ -594,15 +610,7 @@ void deleteRenderbuffers(GlContext& c, GLsizei n, const GLuint* renderbuffers) {
     GLuint name = renderbuffers[i];
     if (name == 0) continue;
     if (c.boundRenderbuffer == name) c.boundRenderbuffer = 0;
-    // Detached from the bound draw and read framebuffers (GL 3.0 section 4.4.2.1).
-    for (GLuint bound : {c.boundFramebuffer, c.core30.readFramebuffer}) {
-      if (!bound) continue;
-      FramebufferObject& f = *c.framebuffers[bound];
-      for (FramebufferAttachment& a : f.color)
-        if (a.type == GL_RENDERBUFFER && a.name == name) a = {};
-      for (FramebufferAttachment* a : {&f.depth, &f.stencil})
-        if (a->type == GL_RENDERBUFFER && a->name == name) *a = {};
-    }
+    detachFromBoundFramebuffers(c, GL_RENDERBUFFER, name);
     c.shared->renderbuffers.erase(name);
   }
 }

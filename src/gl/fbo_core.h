@@ -70,6 +70,11 @@ int queryCoreFramebufferState(GlContext& c, GLenum pname, double* values);
 // object (GL 3.0 section 4.4.4.4), else GL_NO_ERROR: the draw commands' first check. fbo.cpp.
 GLenum drawFramebufferError(GlContext& c);
 
+// glDeleteTextures / glDeleteRenderbuffers: attachments of object `name` (type GL_TEXTURE or
+// GL_RENDERBUFFER) to the bound draw and read framebuffers become GL_NONE (GL 3.0 section
+// 4.4.2.1; attachments to other framebuffers stay, as the spec says). fbo.cpp.
+void detachFromBoundFramebuffers(GlContext& c, GLenum type, GLuint name);
+
 // The read framebuffer's status (GL_FRAMEBUFFER_COMPLETE for the OSMesa buffer). fbo.cpp.
 GLenum readFramebufferStatus(GlContext& c);
 

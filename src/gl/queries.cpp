@@ -259,12 +259,13 @@ GLINT_GL_ALIAS(glGetQueryObjectui64vEXT, glGetQueryObjectui64v);
 GLINT_GL_API void GLAPIENTRY glBeginConditionalRender(GLuint id, GLenum mode) {
   listable([=](GlContext& c) {
     if (!beginStateChange(c)) return;
+    // Already active comes first (Mesa's order), then the query and the mode.
+    if (c.core30.conditionalQuery != 0) return setError(c, GL_INVALID_OPERATION);
     auto it = id ? c.queries.find(id) : c.queries.end();
     if (it == c.queries.end()) return setError(c, GL_INVALID_VALUE);
     if (mode != GL_QUERY_WAIT && mode != GL_QUERY_NO_WAIT && mode != GL_QUERY_BY_REGION_WAIT &&
         mode != GL_QUERY_BY_REGION_NO_WAIT)
       return setError(c, GL_INVALID_ENUM);
-    if (c.core30.conditionalQuery != 0) return setError(c, GL_INVALID_OPERATION);
     // The query must have been ended (section 2.14) and count samples.
     if (!it->second.begun || queryInProgress(c, id) || !occlusionTarget(it->second.target))
       return setError(c, GL_INVALID_OPERATION);

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "gl/draw.h"
+#include "gl/fbo_core.h"
 #include "gl/pixel_buffers.h"
 #include "gl/shader_state.h"
 #include "gl/state.h"
@@ -455,6 +456,7 @@ GLINT_GL_API void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint* textures)
       for (auto& unit : c.s.texture.unit)
         for (int t = 0; t < kTexTargetCount; ++t)
           if (it->second && unit.bound[t] == it->second) unit.bound[t] = c.defaultTextures[t];
+      detachFromBoundFramebuffers(c, GL_TEXTURE, textures[i]);
       c.shared->textures.erase(it);
     }
   });

@@ -146,6 +146,18 @@ bool indexedValue(GlContext& c, GLenum pname, GLuint index, int64_t* out) {
   return true;
 }
 
+// glGetIntegeri_v / glGetInteger64i_v of the draw buffers' colour mask and blend state
+// (color_indexed.cpp): how many values were written, -1 after INVALID_VALUE, 0 for other pnames.
+template <class T>
+int indexedColorValues(GlContext& c, GLenum pname, GLuint index, T* data) {
+  if (c.insideBeginEnd) return setError(c, GL_INVALID_OPERATION), -1;
+  double values[4];
+  const int n = queryIndexedColorState(c, pname, index, values);
+  if (n < 0) return setError(c, GL_INVALID_VALUE), -1;
+  for (int i = 0; i < n; ++i) data[i] = T(values[i]);
+  return n;
+}
+
 }  // namespace
 
 void updateUniformBlocks(GlContext& c, ProgramObject& p) {
@@ -249,12 +261,14 @@ GLINT_GL_ALIAS(glBindBufferRangeEXT, glBindBufferRange);
 GLINT_GL_API void GLAPIENTRY glGetIntegeri_v(GLenum pname, GLuint index, GLint* data) {
   immediate([&](GlContext& c) {
     int64_t v = 0;
+    if (int n = indexedColorValues(c, pname, index, data)) return void(n);
     if (indexedValue(c, pname, index, &v)) *data = GLint(std::clamp<int64_t>(v, INT32_MIN, INT32_MAX));
   });
 }
 GLINT_GL_API void GLAPIENTRY glGetInteger64i_v(GLenum pname, GLuint index, GLint64* data) {
   immediate([&](GlContext& c) {
     int64_t v = 0;
+    if (int n = indexedColorValues(c, pname, index, data)) return void(n);
     if (indexedValue(c, pname, index, &v)) *data = v;
   });
 }
