@@ -175,7 +175,8 @@ void runTexture(const TextureOp& t, const BlockRegs& r, const SlotBinding& b, Fl
     if (tex) {
       const Int lod = asInt(r[t.lod]);
       for (int i = 0; i < simd::kLanes; ++i) {
-        const int level = std::clamp(b.sampler.baseLevel + lod[i], 0, std::max(tex->levelCount() - 1, 0));
+        // The shader's lod is any int: add in 64 bits (no signed overflow).
+        const int level = int(std::clamp<int64_t>(int64_t(b.sampler.baseLevel) + lod[i], 0, std::max(tex->levelCount() - 1, 0)));
         if (tex->levelCount() == 0) continue;
         w.set(i, tex->width(level));
         h.set(i, tex->height(level));
@@ -194,7 +195,7 @@ void runTexture(const TextureOp& t, const BlockRegs& r, const SlotBinding& b, Fl
       const Int lod = asInt(r[t.lod]);
       int level[simd::kLanes];
       for (int i = 0; i < simd::kLanes; ++i) {
-        level[i] = std::clamp(b.sampler.baseLevel + lod[i], 0, tex->levelCount() - 1);
+        level[i] = int(std::clamp<int64_t>(int64_t(b.sampler.baseLevel) + lod[i], 0, tex->levelCount() - 1));
         const int size[3] = {tex->width(level[i]), tex->height(level[i]), tex->depth(level[i])};
         // Texel centres: normalized, except rectangle coordinates (texels already) and array
         // layers (integers the sampler rounds; out-of-range layers clamp as for texture()).
